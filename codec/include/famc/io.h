@@ -1,0 +1,66 @@
+// famc/io.h: reading and writing animations.
+//
+// Inputs (chosen by ReadAnimation from the path):
+//   - a folder of per-frame meshes (.obj, .off or .ply; natural numeric sort of the names, so
+//     2.obj comes before 10.obj); every frame must have the same connectivity;
+//   - a single .obj/.off/.ply (a one-frame animation);
+//   - a VRML97 .wrl with an IndexedFaceSet animated by a CoordinateInterpolator;
+//   - a .pc2 or .mdd point cache, with connectivity from ReadOptions::mesh_path or, when that is
+//     empty, from a sibling mesh with the same stem (X.pc2 -> X.obj, X.off, X.ply).
+// Polygons are fan-triangulated (v0 v1 v2, v0 v2 v3, ...) without reordering vertices.
+// Errors name the file and, where there is one, the line. Sizes beyond IoLimits are refused
+// before anything is allocated. All functions are thread-safe (no shared state).
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+#include "famc/animation.h"
+#include "famc/progress.h"
+#include "famc/status.h"
+
+namespace famc {
+
+// Refusal thresholds for untrusted sizes. The defaults accept every sequence in the
+// project's test data with a wide margin.
+struct IoLimits {
+  int64_t max_vertices = 20'000'000;
+  int64_t max_frames = 1'000'000;
+  int64_t max_triangles = 40'000'000;
+  int64_t max_position_floats = int64_t{1} << 31;  // frames * vertices * 3
+  int64_t max_file_bytes = int64_t{16} << 30;
+};
+
+struct ReadOptions {
+  std::filesystem::path mesh_path;  // connectivity for .pc2/.mdd; empty: sibling with same stem
+  double frame_rate = 0;            // > 0 overrides the file's frame rate
+  IoLimits limits;
+  ProgressContext progress;         // reports per frame read; cancellation is honoured
+};
+
+StatusOr<Animation> ReadAnimation(const std::filesystem::path& input,
+                                  const ReadOptions& options = {});
+
+enum class FrameFormat { kObj, kOff, kPly };
+// Parses "obj", "off", "ply" (case-insensitive).
+StatusOr<FrameFormat> ParseFrameFormat(const std::string& name);
+
+struct WriteOptions {
+  std::string base_name = "frame";  // folder output: BASE_0001.obj, ... (zero-padded, 1-based)
+  ProgressContext progress;
+};
+
+// Writes one mesh file per frame into `folder` (created if missing). Each file is written to a
+// temporary name and renamed, so an existing file is never left half-written.
+Status WriteFrames(const Animation& animation, const std::filesystem::path& folder,
+                   FrameFormat format, const WriteOptions& options = {});
+// Writes frame `frame` (with the connectivity) as one mesh file; format from the extension.
+Status WriteMeshFrame(const Animation& animation, int32_t frame, const std::filesystem::path& file);
+// Writes a PC2 point cache (all frames); pair it with WriteMeshFrame(..., 0, X.obj).
+Status WritePc2(const Animation& animation, const std::filesystem::path& file);
+// Writes by the output's form: a .pc2 path writes X.pc2 plus the connectivity as X.obj beside
+// it; a .obj/.off/.ply path with one frame writes that mesh; any other path is a folder of OBJ.
+Status WriteAnimation(const Animation& animation, const std::filesystem::path& output);
+
+}  // namespace famc

@@ -1,0 +1,70 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(FAMC_TESTS_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+set(FAMC_SHARED_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "The shared test data")
+
+# Fixture: unpack the big shared sequences into the build tree once (skips when absent).
+add_test(NAME unpack_shared_data
+         COMMAND bash ${CMAKE_SOURCE_DIR}/cmake/unpack-shared-data.sh ${FAMC_SHARED_DATA_DIR}
+                 ${CMAKE_BINARY_DIR}/data)
+set_tests_properties(unpack_shared_data PROPERTIES FIXTURES_SETUP shared_data TIMEOUT 900)
+
+# CI check: nothing under codec/ includes Qt or VTK.
+add_test(NAME codec_has_no_gui_deps
+         COMMAND ${CMAKE_COMMAND} -DCODEC_DIR=${CMAKE_SOURCE_DIR}/codec
+                 -P ${CMAKE_SOURCE_DIR}/cmake/CheckCodecDeps.cmake)
+
+function(famc_test_defines target)
+  target_compile_definitions(${target} PRIVATE
+    FAMC_TEST_FIXTURES_DIR="${FAMC_TESTS_DIR}/fixtures"
+    FAMC_TEST_BUILD_DIR="${CMAKE_BINARY_DIR}"
+    FAMC_TEST_SHARED_DATA_DIR="${FAMC_SHARED_DATA_DIR}"
+    FAMC_CLI_PATH="$<TARGET_FILE:famc>")
+  target_include_directories(${target} PRIVATE ${FAMC_TESTS_DIR}/support)
+endfunction()
+
+# Codec unit tests: each tests/codec/NAME_test.cpp is its own executable (a broken file stays local).
+file(GLOB FAMC_CODEC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/codec/*_test.cpp)
+foreach(src ${FAMC_CODEC_TEST_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE famc::codec GTest::gtest GTest::gtest_main Eigen3::Eigen)
+  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/codec/src)
+  famc_test_defines(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+                       PROPERTIES FIXTURES_REQUIRED shared_data LABELS codec)
+endforeach()
+
+# CLI tests (run the famc executable): tests/cli/*_test.cpp.
+file(GLOB FAMC_CLI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)
+find_package(nlohmann_json REQUIRED)
+foreach(src ${FAMC_CLI_TEST_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE famc::codec GTest::gtest GTest::gtest_main
+                                        nlohmann_json::nlohmann_json)
+  famc_test_defines(${name})
+  add_dependencies(${name} famc famc_sample)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+                       PROPERTIES FIXTURES_REQUIRED shared_data LABELS cli)
+endforeach()
+
+# Widget/GUI tests: each tests/widgets/*_test.cpp is its own QTest executable (needs X: Xvfb).
+if(FAMC_BUILD_GUI)
+  file(GLOB FAMC_WIDGET_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/widgets/*_test.cpp)
+  foreach(src ${FAMC_WIDGET_TEST_SOURCES})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    set_target_properties(${name} PROPERTIES AUTOMOC ON)
+    target_link_libraries(${name} PRIVATE famc::widgets Qt6::Test)
+    famc_test_defines(${name})
+    add_dependencies(${name} famc_sample)
+    add_test(NAME gui.${name} COMMAND ${name})
+    set_tests_properties(gui.${name} PROPERTIES LABELS gui TIMEOUT 300 RESOURCE_LOCK display)
+  endforeach()
+endif()
+
+if(FAMC_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

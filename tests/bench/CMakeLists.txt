@@ -1,0 +1,12 @@
+find_package(benchmark REQUIRED)
+# Each tests/bench/bench_*.cpp is a Google Benchmark executable (not run by CTest by default;
+# the smoke tests below run each one briefly so that CI keeps them working).
+file(GLOB FAMC_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+foreach(src ${FAMC_BENCH_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE famc::codec benchmark::benchmark)
+  famc_test_defines(${name})
+  add_test(NAME bench_smoke.${name} COMMAND ${name} --benchmark_min_time=0.01)
+  set_tests_properties(bench_smoke.${name} PROPERTIES LABELS "bench;slow" FIXTURES_REQUIRED shared_data)
+endforeach()

@@ -1,0 +1,40 @@
+// Locating test data: the bundled fixtures (tests/fixtures), the generated sample, and the real
+// sequences of ../shared/data (unpacked into the build tree by the `shared_data` CTest fixture).
+#pragma once
+
+#include <cstdlib>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+namespace famc::testing {
+
+inline std::filesystem::path FixturesDir() { return FAMC_TEST_FIXTURES_DIR; }
+inline std::filesystem::path BuildDir() { return FAMC_TEST_BUILD_DIR; }
+inline std::filesystem::path SampleInput() {
+  return std::filesystem::path(FAMC_TEST_BUILD_DIR) / "sample" / "sample.pc2";
+}
+inline std::filesystem::path SharedDataDir() {
+  if (const char* env = std::getenv("FAMC_SHARED_DATA")) return env;
+  return FAMC_TEST_SHARED_DATA_DIR;
+}
+
+// Path of a shared sequence: the unpacked folder for .tar.xz sequences (build/data/NAME), or the
+// folder/file as stored in ../shared/data for the others. nullopt when it is not available.
+inline std::optional<std::filesystem::path> SharedSequence(const std::string& name) {
+  namespace fs = std::filesystem;
+  const fs::path unpacked = BuildDir() / "data" / name;
+  if (fs::exists(unpacked / ".unpacked")) return unpacked;
+  const fs::path stored = SharedDataDir() / name;
+  if (fs::exists(stored) && !fs::exists(stored / (name + ".tar.xz"))) return stored;
+  return std::nullopt;
+}
+
+}  // namespace famc::testing
+
+// Skips the current test with a message naming the missing sequence.
+#define FAMC_REQUIRE_SHARED_SEQUENCE(var, name)                                              \
+  auto var##_opt = ::famc::testing::SharedSequence(name);                                     \
+  if (!var##_opt) GTEST_SKIP() << "../shared/data/" << name                                  \
+                               << " is not available (set FAMC_SHARED_DATA); skipping";      \
+  const std::filesystem::path var = *var##_opt
