@@ -23,7 +23,9 @@ inline std::filesystem::path SharedDataDir() {
 // folder/file as stored in ../shared/data for the others. nullopt when it is not available.
 inline std::optional<std::filesystem::path> SharedSequence(const std::string& name) {
   namespace fs = std::filesystem;
-  const fs::path unpacked = BuildDir() / "data" / name;
+  // FAMC_UNPACKED_DATA points at an already unpacked copy (e.g. shared between build trees).
+  const char* env = std::getenv("FAMC_UNPACKED_DATA");
+  const fs::path unpacked = (env ? fs::path(env) : BuildDir() / "data") / name;
   if (fs::exists(unpacked / ".unpacked")) return unpacked;
   const fs::path stored = SharedDataDir() / name;
   if (fs::exists(stored) && !fs::exists(stored / (name + ".tar.xz"))) return stored;
