@@ -1,0 +1,86 @@
+// keyframe_codec.h: the key-frame chunk (connectivity + frame-0 positions), coded with Draco.
+//
+// The decoder gives back the input's vertex order and the triangle list exactly (same triangle
+// order, same corner order); only the positions are quantised. Two exact variants are tried and
+// the smaller one is kept (a tag byte in the chunk says which):
+//   - kSequential: Draco's sequential mesh coding, which keeps vertex and triangle order itself;
+//   - kEdgebreaker: Draco's edgebreaker (smaller connectivity, but it renumbers vertices and
+//     reorders triangles), followed by the vertex permutation, the triangle permutation and the
+//     corner rotation of each triangle, entropy coded.
+// Edgebreaker is only tried on clean meshes (triangles, no repeated index in a triangle, every
+// vertex used, every edge shared by at most two consistently oriented triangles) and only kept
+// when a full decode reproduces the input exactly. A mesh without triangles uses kSequential.
+//
+// Chunk layout (all integers little-endian varints unless noted):
+//   u8 variant, varint V, varint T, varint draco_size, u32 crc32(draco bytes), draco bytes,
+//   [kEdgebreaker only: varint extra_size, u32 crc32(extra bytes), extra bytes (permutations)].
+//
+// Thread safety: all functions are reentrant (no shared state).
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "famc/animation.h"
+#include "famc/status.h"
+
+namespace famc {
+
+struct KeyFrameOptions {
+  // Draco position quantisation bits, 1..30. Draco quantises each axis on a uniform grid of
+  // 2^bits - 1 steps spanning L, the largest side of frame 0's bounding box, so the decoded
+  // error per coordinate is at most 0.5 * L / (2^bits - 1) (plus float rounding).
+  int position_bits = 14;
+  // Draco speed trade-off, 0..10: Draco's encoder and decoder speed = 10 - compression_level.
+  int compression_level = 7;
+  // When false only kSequential is used (for measurements and tests).
+  bool try_edgebreaker = true;
+};
+
+// Which Draco method a key-frame chunk uses (the chunk's first byte).
+enum class KeyFrameVariant : uint8_t { kSequential = 0, kEdgebreaker = 1 };
+
+// Byte counts of one encoding, for read-outs and measurements.
+struct KeyFrameSizes {
+  int64_t draco_bytes = 0;        // the Draco stream
+  int64_t permutation_bytes = 0;  // vertex + triangle permutations and rotations (edgebreaker)
+  int64_t total_bytes = 0;        // the whole chunk payload, headers and CRCs included
+  // Sizes of each variant that was tried (0 when not tried or not exact).
+  int64_t sequential_total_bytes = 0;
+  int64_t edgebreaker_total_bytes = 0;
+};
+
+struct KeyFrameEncoding {
+  std::vector<uint8_t> bytes;            // the key-frame chunk payload
+  std::vector<float> decoded_positions;  // V*3: bit for bit what DecodeKeyFrame returns
+  KeyFrameVariant variant = KeyFrameVariant::kSequential;
+  KeyFrameSizes sizes;
+};
+
+// Encodes frame 0. `positions` holds vertex_count * 3 finite floats; every triangle index lies
+// in [0, vertex_count). Errors: kInvalidArgument for bad sizes, indices, options or non-finite
+// coordinates; kInternal when Draco fails or a round trip is not exact (never expected).
+StatusOr<KeyFrameEncoding> EncodeKeyFrame(int32_t vertex_count, std::span<const Triangle> triangles,
+                                          std::span<const float> positions,
+                                          const KeyFrameOptions& options);
+
+struct DecodedKeyFrame {
+  int32_t vertex_count = 0;
+  std::vector<Triangle> triangles;  // exactly the encoder's input triangles
+  std::vector<float> positions;     // vertex_count * 3, in the input's vertex order
+};
+
+// Refusal thresholds for untrusted counts (checked before anything is allocated).
+struct KeyFrameLimits {
+  int64_t max_vertices = 20'000'000;
+  int64_t max_triangles = 40'000'000;
+};
+
+// Decodes a chunk written by EncodeKeyFrame. Safe on untrusted bytes: truncated, corrupted or
+// random input gives kCorruptData (or kResourceExhausted when a count exceeds `limits`, or
+// kUnsupported for an unknown variant), never a crash, hang or oversized allocation.
+StatusOr<DecodedKeyFrame> DecodeKeyFrame(std::span<const uint8_t> bytes,
+                                         const KeyFrameLimits& limits = {});
+
+}  // namespace famc
