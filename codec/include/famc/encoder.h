@@ -1,0 +1,67 @@
+// famc/encoder.h: encoding animations to .famc streams.
+//
+// Encoder is staged (DESIGN.md 4.8): key frame -> segmentation -> transforms -> weights ->
+// residuals -> container. Each stage's result is cached by the options it depends on, so a call
+// that changes only `qr` re-runs only the residual stage and the container. An Encoder is not
+// thread-safe: make one Encode call at a time (cancel through the ProgressContext's token from
+// any thread). The output is deterministic: same animation and options give the same bytes,
+// whatever the thread count.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "famc/animation.h"
+#include "famc/decoder.h"
+#include "famc/options.h"
+#include "famc/progress.h"
+#include "famc/status.h"
+
+namespace famc {
+
+struct EncodeStats {
+  uint64_t bytes = 0;
+  double bpfv = 0;         // 8 * bytes / (V * F), whole file
+  double bpfv_no_key = 0;  // the same without the key-frame chunk
+  ChunkBytes chunk_bytes;
+  int32_t clusters = 0;
+  double seconds = 0;      // wall time of this Encode call
+};
+
+// Which stages the last Encode call ran (false: taken from the cache).
+struct StageRuns {
+  bool key_frame = false, segmentation = false, transforms = false, weights = false,
+       residuals = false;
+};
+
+struct EncodeResult {
+  std::vector<uint8_t> bytes;  // the .famc stream
+  EncodeStats stats;
+  // The encoder's own reconstruction (closed loop): bit-identical to Decode(bytes).animation.
+  Animation reconstruction;
+};
+
+class Encoder {
+ public:
+  // Takes shared ownership of the animation (it must not change while the Encoder lives).
+  explicit Encoder(std::shared_ptr<const Animation> animation);
+  ~Encoder();
+  Encoder(const Encoder&) = delete;
+  Encoder& operator=(const Encoder&) = delete;
+
+  StatusOr<EncodeResult> Encode(const EncoderOptions& options, const ProgressContext& progress = {});
+  const StageRuns& last_runs() const;
+  const Animation& animation() const;
+
+ private:
+  struct Cache;
+  std::unique_ptr<Cache> cache_;
+};
+
+// One-shot convenience: validates the animation, encodes, returns the stream and stats.
+StatusOr<EncodeResult> EncodeAnimation(const Animation& animation, const EncoderOptions& options,
+                                       const ProgressContext& progress = {});
+
+}  // namespace famc

@@ -1,0 +1,85 @@
+// famc/options.h: the encoder's typed options.
+//
+// Units: `threshold` is a relative RMS error (see SegmentationThreshold below); quantisation bit
+// counts set steps relative to the key frame's bounding-box diagonal d:
+//   control points  step_T = d / 2^qt
+//   weights         step_W = 1 / 2^qw         (weights are dimensionless)
+//   residuals       step_R = d / 2^qr          (qr == 0: no residuals at all)
+// Plain value types; copying is cheap; no thread-safety concerns.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "famc/status.h"
+
+namespace famc {
+
+// The five improvements of Petřík & Váša (paper section 3), each switchable.
+struct Improvements {
+  bool closest_virtual_edges = true;   // 3.1: component pairs joined at the closest average pair
+  bool neighbour_inclusion = true;     // 3.2: neighbours join small virtual clusters (cost only)
+  bool sum_to_one_weights = true;      // 3.3: constrained LS + renormalisation in the decoder
+  bool one_minus_w0 = true;            // 3.4: store 1 - w0 instead of w0
+  bool cross_product = true;           // 3.5: predict the 4th control point by a cross product
+
+  static Improvements None() { return {false, false, false, false, false}; }
+  static Improvements All() { return {}; }
+  bool operator==(const Improvements&) const = default;
+};
+
+// Parses "original" (none), "improved" / "all" (all five), or a comma-separated subset of
+// virtual-edges, neighbour-inclusion, renormalise, one-minus-w0, cross-product ("none" = empty).
+StatusOr<Improvements> ParseImprovements(const std::string& text);
+std::string ImprovementsToString(const Improvements& improvements);
+
+// Where the four control points of a cluster transform sit in the key frame (DESIGN.md 4.3).
+enum class ControlPointBasis : uint8_t {
+  kCentroidRadius = 0,  // M1 = cluster centroid, M(1+k) = M1 + r e_k, r = RMS radius (default)
+  kOriginAxes = 1,      // the paper's: origin and the unit axes
+};
+
+// How the cross-product prediction of M4 is normalised (improvement 3.5).
+enum class CrossProductScale : uint8_t {
+  kRadius = 0,         // (M2-M1) x (M3-M1) / r: exact for rigid motion
+  kGeometricMean = 1,  // divided by sqrt(|M2-M1| |M3-M1|): exact for uniform scale too
+};
+
+enum class ResidualMode : uint8_t {
+  kDct = 0,       // DCT-II along time over blocks of frames, dead-zone quantiser
+  kTemporal = 1,  // closed-loop previous-frame (DPCM) prediction, dead-zone quantiser
+};
+StatusOr<ResidualMode> ParseResidualMode(const std::string& text);
+const char* ResidualModeName(ResidualMode mode);
+
+struct EncoderOptions {
+  // Quantisation bit counts (see the units above). Valid ranges: qt 1..24, qw 1..20, qr 0..24,
+  // key_position_bits 4..30.
+  int qt = 12;
+  int qw = 8;
+  int qr = 8;
+  int key_position_bits = 14;
+
+  // Segmentation: stop when the cheapest collapse's relative RMS cost exceeds `threshold`, or,
+  // when target_clusters > 0, when that many clusters remain.
+  double threshold = 0.002;
+  int32_t target_clusters = 0;
+
+  // Frames per independently decodable segment (0 = one segment with every frame).
+  int32_t segment_frames = 0;
+  ResidualMode residual_mode = ResidualMode::kDct;
+  int32_t dct_block = 32;  // frames per DCT block (kDct), 2..256
+
+  Improvements improvements;
+  ControlPointBasis basis = ControlPointBasis::kCentroidRadius;
+  CrossProductScale cross_product_scale = CrossProductScale::kRadius;
+
+  uint64_t seed = 1;  // random virtual edges and tie-breaking; same seed -> same bytes
+  int threads = 0;    // 0 = hardware concurrency; the output never depends on it
+
+  // Original FAMC (the paper's baseline): every improvement off.
+  static EncoderOptions Original();
+  Status Validate() const;
+};
+
+}  // namespace famc
