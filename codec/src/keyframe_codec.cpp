@@ -163,9 +163,17 @@ StatusOr<std::vector<uint8_t>> DracoEncode(const draco::Mesh& mesh, int method,
   const int speed = 10 - options.compression_level;
   encoder.SetSpeedOptions(speed, speed);
   encoder.SetAttributeQuantization(draco::GeometryAttribute::POSITION, options.position_bits);
-  encoder.SetEncodingMethod(method);
   draco::EncoderBuffer buffer;
-  const draco::Status status = encoder.EncodeMeshToBuffer(mesh, &buffer);
+  draco::Status status;
+  if (mesh.num_faces() == 0) {
+    // Draco cannot decode a mesh without faces: send a point cloud, in sequential order (the
+    // k-d tree method would reorder the points).
+    encoder.SetEncodingMethod(draco::POINT_CLOUD_SEQUENTIAL_ENCODING);
+    status = encoder.EncodePointCloudToBuffer(mesh, &buffer);
+  } else {
+    encoder.SetEncodingMethod(method);
+    status = encoder.EncodeMeshToBuffer(mesh, &buffer);
+  }
   if (!status.ok())
     return InternalError("key frame: Draco encoding failed: " + DracoMessage(status));
   const auto* data = reinterpret_cast<const uint8_t*>(buffer.data());
@@ -185,26 +193,40 @@ StatusOr<DracoArrays> DracoDecode(std::span<const uint8_t> bytes, int64_t expect
   draco::DecoderBuffer buffer;
   buffer.Init(reinterpret_cast<const char*>(bytes.data()), bytes.size());
   draco::Decoder decoder;
-  auto decoded = decoder.DecodeMeshFromBuffer(&buffer);
-  if (!decoded.ok()) {
-    return CorruptDataError("key frame: Draco decoding failed: " + DracoMessage(decoded.status()));
+  std::unique_ptr<draco::PointCloud> cloud;
+  const draco::Mesh* mesh = nullptr;
+  if (expected_triangles == 0) {
+    auto decoded = decoder.DecodePointCloudFromBuffer(&buffer);
+    if (!decoded.ok()) {
+      return CorruptDataError("key frame: Draco decoding failed: " +
+                              DracoMessage(decoded.status()));
+    }
+    cloud = std::move(decoded).value();
+  } else {
+    auto decoded = decoder.DecodeMeshFromBuffer(&buffer);
+    if (!decoded.ok()) {
+      return CorruptDataError("key frame: Draco decoding failed: " +
+                              DracoMessage(decoded.status()));
+    }
+    cloud = std::move(decoded).value();
+    mesh = static_cast<const draco::Mesh*>(cloud.get());
   }
-  const std::unique_ptr<draco::Mesh> mesh = std::move(decoded).value();
-  if (!mesh) return CorruptDataError("key frame: Draco returned no mesh");
-  if (mesh->num_points() != expected_points || mesh->num_faces() != expected_triangles) {
-    return CorruptDataError("key frame: Draco stream has " + std::to_string(mesh->num_points()) +
-                            " points and " + std::to_string(mesh->num_faces()) +
+  if (!cloud) return CorruptDataError("key frame: Draco returned no geometry");
+  const uint32_t face_count = mesh ? mesh->num_faces() : 0;
+  if (cloud->num_points() != expected_points || face_count != expected_triangles) {
+    return CorruptDataError("key frame: Draco stream has " + std::to_string(cloud->num_points()) +
+                            " points and " + std::to_string(face_count) +
                             " triangles, the chunk header says " + std::to_string(expected_points) +
                             " and " + std::to_string(expected_triangles));
   }
-  const draco::PointAttribute* pos = mesh->GetNamedAttribute(draco::GeometryAttribute::POSITION);
+  const draco::PointAttribute* pos = cloud->GetNamedAttribute(draco::GeometryAttribute::POSITION);
   if (!pos || pos->num_components() != 3) {
     return CorruptDataError("key frame: Draco stream has no 3-component position attribute");
   }
   DracoArrays out;
-  out.point_count = mesh->num_points();
-  out.triangles.resize(mesh->num_faces());
-  for (uint32_t f = 0; f < mesh->num_faces(); ++f) {
+  out.point_count = cloud->num_points();
+  out.triangles.resize(face_count);
+  for (uint32_t f = 0; f < face_count; ++f) {
     const draco::Mesh::Face& face = mesh->face(draco::FaceIndex(f));
     for (int k = 0; k < 3; ++k) {
       const uint32_t p = face[k].value();
@@ -224,7 +246,7 @@ StatusOr<DracoArrays> DracoDecode(std::span<const uint8_t> bytes, int64_t expect
                               " is missing");
     }
   }
-  const draco::PointAttribute* tag = mesh->GetNamedAttribute(draco::GeometryAttribute::GENERIC);
+  const draco::PointAttribute* tag = cloud->GetNamedAttribute(draco::GeometryAttribute::GENERIC);
   if (tag && tag->num_components() == 1) {
     out.tags.resize(out.point_count);
     for (uint32_t p = 0; p < out.point_count; ++p) {
@@ -513,8 +535,8 @@ StatusOr<KeyFrameEncoding> EncodeKeyFrameImpl(int32_t vertex_count,
                                 " floats, expected vertex_count * 3 = " +
                                 std::to_string(static_cast<int64_t>(vertex_count) * 3));
   }
-  if (options.position_bits < 1 || options.position_bits > 30) {
-    return InvalidArgumentError("key frame: position_bits must be in 1..30, got " +
+  if (options.position_bits < 1 || options.position_bits > kMaxKeyFramePositionBits) {
+    return InvalidArgumentError("key frame: position_bits must be in 1..24, got " +
                                 std::to_string(options.position_bits));
   }
   if (options.compression_level < 0 || options.compression_level > 10) {

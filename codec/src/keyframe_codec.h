@@ -9,7 +9,8 @@
 //     corner rotation of each triangle, entropy coded.
 // Edgebreaker is only tried on clean meshes (triangles, no repeated index in a triangle, every
 // vertex used, every edge shared by at most two consistently oriented triangles) and only kept
-// when a full decode reproduces the input exactly. A mesh without triangles uses kSequential.
+// when a full decode reproduces the input exactly. A mesh without triangles uses kSequential with
+// a Draco point cloud (sequential order); an empty mesh has no Draco block.
 //
 // Chunk layout (all integers little-endian varints unless noted):
 //   u8 variant, varint V, varint T, varint draco_size, u32 crc32(draco bytes), draco bytes,
@@ -27,10 +28,15 @@
 
 namespace famc {
 
+// Upper limit of KeyFrameOptions::position_bits. Float coordinates carry 24 significant bits, so
+// more buys nothing; and Debian's Draco 1.5.5 takes about 2 s at 24 bits and over 2 minutes at
+// 30 bits even on a 200-vertex mesh (its entropy coder's tables grow with the value range).
+inline constexpr int kMaxKeyFramePositionBits = 24;
+
 struct KeyFrameOptions {
-  // Draco position quantisation bits, 1..30. Draco quantises each axis on a uniform grid of
-  // 2^bits - 1 steps spanning L, the largest side of frame 0's bounding box, so the decoded
-  // error per coordinate is at most 0.5 * L / (2^bits - 1) (plus float rounding).
+  // Draco position quantisation bits, 1..kMaxKeyFramePositionBits (24). Draco quantises each axis
+  // on a uniform grid of 2^bits - 1 steps spanning L, the largest side of frame 0's bounding box,
+  // so the decoded error per coordinate is at most 0.5 * L / (2^bits - 1) (plus float rounding).
   int position_bits = 14;
   // Draco speed trade-off, 0..10: Draco's encoder and decoder speed = 10 - compression_level.
   int compression_level = 7;

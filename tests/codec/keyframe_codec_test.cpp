@@ -152,5 +152,306 @@ TEST(KeyFrameCodec, EdgebreakerVariantRoundTripsExactly) {
   ExpectExactRoundTrip(m, options);
 }
 
+TEST(KeyFrameCodec, CoincidentVerticesStaySeparateAndInOrder) {
+  // Two components sharing a seam of coincident positions (like cow and chicken crossing): a
+  // position-merging coder would fuse them.
+  TestMesh m = GridMesh(6, 4);
+  const TestMesh other = GridMesh(6, 4);
+  const int32_t offset = m.vertex_count;
+  m.positions.insert(m.positions.end(), other.positions.begin(), other.positions.end());
+  for (Triangle t : other.triangles) {
+    for (int32_t& i : t) i += offset;
+    m.triangles.push_back(t);
+  }
+  m.vertex_count *= 2;
+  for (const KeyFrameOptions& options :
+       {KeyFrameOptions{}, KeyFrameOptions{.try_edgebreaker = false}}) {
+    const KeyFrameEncoding encoded = EncodeOrDie(m, options);
+    auto decoded = DecodeKeyFrame(encoded.bytes);
+    ASSERT_TRUE(decoded.ok()) << decoded.status().ToString();
+    EXPECT_EQ(decoded->vertex_count, m.vertex_count);
+    EXPECT_EQ(decoded->triangles, m.triangles);
+    for (int32_t v = 0; v < offset; ++v) {
+      for (int k = 0; k < 3; ++k) {
+        EXPECT_EQ(decoded->positions[v * 3 + k], decoded->positions[(v + offset) * 3 + k]);
+      }
+    }
+    ExpectExactRoundTrip(m, options);
+  }
+}
+
+TEST(KeyFrameCodec, SequentialOnlyKeepsOrder) {
+  const TestMesh m = GridMesh(10, 10, 11);
+  KeyFrameOptions options;
+  options.try_edgebreaker = false;
+  const KeyFrameEncoding encoded = EncodeOrDie(m, options);
+  EXPECT_EQ(encoded.variant, KeyFrameVariant::kSequential);
+  EXPECT_EQ(encoded.sizes.edgebreaker_total_bytes, 0);
+  ExpectExactRoundTrip(m, options);
+}
+
+TEST(KeyFrameCodec, MeshWithoutTrianglesRoundTrips) {
+  TestMesh m = GridMesh(3, 3);
+  m.triangles.clear();
+  ExpectExactRoundTrip(m);
+}
+
+TEST(KeyFrameCodec, EmptyMeshRoundTrips) { ExpectExactRoundTrip(TestMesh{}); }
+
+TEST(KeyFrameCodec, SingleVertexRoundTrips) {
+  TestMesh m;
+  m.vertex_count = 1;
+  m.positions = {1.5f, -2.0f, 3.25f};
+  ExpectExactRoundTrip(m);
+}
+
+TEST(KeyFrameCodec, UnreferencedVerticesSurvive) {
+  TestMesh m = GridMesh(5, 5);
+  m.vertex_count += 3;
+  m.positions.insert(m.positions.end(), {9.f, 9.f, 9.f, -1.f, 0.f, 2.f, 0.f, 0.f, 0.f});
+  const KeyFrameEncoding encoded = EncodeOrDie(m);
+  EXPECT_EQ(encoded.variant, KeyFrameVariant::kSequential);
+  ExpectExactRoundTrip(m);
+}
+
+TEST(KeyFrameCodec, DegenerateTrianglesWithRepeatedIndicesSurvive) {
+  TestMesh m = GridMesh(5, 5);
+  m.triangles.insert(m.triangles.begin() + 3, Triangle{4, 4, 7});
+  m.triangles.push_back({2, 2, 2});
+  ExpectExactRoundTrip(m);
+}
+
+TEST(KeyFrameCodec, NonManifoldEdgeSurvives) {
+  TestMesh m = GridMesh(4, 4);
+  // A fin: a third triangle on the edge (0, 1), plus the same triangle twice.
+  m.vertex_count += 1;
+  m.positions.insert(m.positions.end(), {0.05f, 0.f, 1.f});
+  m.triangles.push_back({0, 1, m.vertex_count - 1});
+  m.triangles.push_back(m.triangles.front());
+  ExpectExactRoundTrip(m);
+}
+
+TEST(KeyFrameCodec, InconsistentOrientationSurvives) {
+  TestMesh m = GridMesh(4, 4);
+  std::swap(m.triangles[5][1], m.triangles[5][2]);
+  ExpectExactRoundTrip(m);
+}
+
+TEST(KeyFrameCodec, AllPositionsEqualRoundTrips) {
+  TestMesh m = GridMesh(4, 4);
+  for (size_t i = 0; i < m.positions.size(); ++i) m.positions[i] = (i % 3 == 0) ? 2.f : -1.f;
+  const KeyFrameEncoding encoded = EncodeOrDie(m);
+  auto decoded = DecodeKeyFrame(encoded.bytes);
+  ASSERT_TRUE(decoded.ok()) << decoded.status().ToString();
+  EXPECT_EQ(decoded->triangles, m.triangles);
+  EXPECT_LE(MaxCoordinateError(m, decoded->positions), 1e-6);
+}
+
+class KeyFrameBits : public ::testing::TestWithParam<int> {};
+
+TEST_P(KeyFrameBits, ErrorWithinQuantisationBound) {
+  KeyFrameOptions options;
+  options.position_bits = GetParam();
+  ExpectExactRoundTrip(GridMesh(16, 12, 5), options);
+}
+
+INSTANTIATE_TEST_SUITE_P(Bits, KeyFrameBits, ::testing::Values(1, 4, 8, 11, 14, 18, 24));
+
+class KeyFrameLevels : public ::testing::TestWithParam<int> {};
+
+TEST_P(KeyFrameLevels, EveryCompressionLevelIsExact) {
+  KeyFrameOptions options;
+  options.compression_level = GetParam();
+  ExpectExactRoundTrip(GridMesh(14, 10, 9), options);
+}
+
+INSTANTIATE_TEST_SUITE_P(Levels, KeyFrameLevels, ::testing::Values(0, 3, 5, 7, 10));
+
+TEST(KeyFrameCodec, RejectsBadArguments) {
+  const TestMesh m = GridMesh(2, 2);
+  KeyFrameOptions options;
+  options.position_bits = kMaxKeyFramePositionBits + 1;
+  EXPECT_EQ(EncodeKeyFrame(m.vertex_count, m.triangles, m.positions, options).status().code(),
+            StatusCode::kInvalidArgument);
+  options = {};
+  options.compression_level = 11;
+  EXPECT_EQ(EncodeKeyFrame(m.vertex_count, m.triangles, m.positions, options).status().code(),
+            StatusCode::kInvalidArgument);
+  std::vector<Triangle> bad = m.triangles;
+  bad[1][2] = m.vertex_count;
+  auto status = EncodeKeyFrame(m.vertex_count, bad, m.positions, {}).status();
+  EXPECT_EQ(status.code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(status.message().find("triangle 1"), std::string::npos) << status.message();
+  std::vector<float> nan_positions = m.positions;
+  nan_positions[4] = NAN;
+  status = EncodeKeyFrame(m.vertex_count, m.triangles, nan_positions, {}).status();
+  EXPECT_EQ(status.code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(status.message().find("vertex 1"), std::string::npos) << status.message();
+  EXPECT_FALSE(EncodeKeyFrame(m.vertex_count + 1, m.triangles, m.positions, {}).ok());
+}
+
+// A decode of damaged bytes must fail cleanly or give a self-consistent mesh.
+void ExpectErrorOrValidMesh(std::span<const uint8_t> bytes) {
+  auto decoded = DecodeKeyFrame(bytes);
+  if (!decoded.ok()) {
+    EXPECT_FALSE(decoded.status().message().empty());
+    return;
+  }
+  EXPECT_EQ(decoded->positions.size(), static_cast<size_t>(decoded->vertex_count) * 3);
+  for (const Triangle& t : decoded->triangles) {
+    for (int32_t i : t) {
+      EXPECT_GE(i, 0);
+      EXPECT_LT(i, decoded->vertex_count);
+    }
+  }
+}
+
+class KeyFrameCorruption : public ::testing::TestWithParam<bool> {};
+
+TEST_P(KeyFrameCorruption, EveryTruncationIsAnError) {
+  KeyFrameOptions options;
+  options.try_edgebreaker = GetParam();
+  const KeyFrameEncoding encoded = EncodeOrDie(GridMesh(8, 6, 2), options);
+  for (size_t length = 0; length < encoded.bytes.size(); ++length) {
+    auto decoded = DecodeKeyFrame(std::span(encoded.bytes).first(length));
+    EXPECT_FALSE(decoded.ok()) << "length " << length;
+    if (!decoded.ok()) EXPECT_EQ(decoded.status().code(), StatusCode::kCorruptData) << length;
+  }
+}
+
+TEST_P(KeyFrameCorruption, FlippedBytesGiveErrorOrValidMesh) {
+  KeyFrameOptions options;
+  options.try_edgebreaker = GetParam();
+  const KeyFrameEncoding encoded = EncodeOrDie(GridMesh(8, 6, 2), options);
+  std::mt19937 rng(1234);
+  for (int trial = 0; trial < 300; ++trial) {
+    std::vector<uint8_t> bytes = encoded.bytes;
+    const int flips = 1 + static_cast<int>(rng() % 4);
+    for (int f = 0; f < flips; ++f)
+      bytes[rng() % bytes.size()] ^= static_cast<uint8_t>(1 + rng() % 255);
+    ExpectErrorOrValidMesh(bytes);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Variants, KeyFrameCorruption, ::testing::Values(false, true));
+
+TEST(KeyFrameCodec, RandomBytesGiveErrorOrValidMesh) {
+  std::mt19937 rng(99);
+  for (int trial = 0; trial < 300; ++trial) {
+    std::vector<uint8_t> bytes(rng() % 200);
+    for (uint8_t& b : bytes) b = static_cast<uint8_t>(rng());
+    if (!bytes.empty() && trial % 2 == 0) bytes[0] = static_cast<uint8_t>(trial % 4);
+    ExpectErrorOrValidMesh(bytes);
+  }
+}
+
+TEST(KeyFrameCodec, CorruptedDracoBlockWithRepairedCrcIsHandled) {
+  // Bypass the CRC: damage the Draco bytes and recompute the checksum, so Draco itself sees
+  // corrupt input. The result must still be an error or a valid mesh.
+  const TestMesh m = GridMesh(8, 6, 2);
+  KeyFrameOptions options;
+  options.try_edgebreaker = false;
+  const KeyFrameEncoding encoded = EncodeOrDie(m, options);
+  auto reencode = [](std::vector<uint8_t> draco, const std::vector<uint8_t>& header) {
+    std::vector<uint8_t> out = header;
+    uint64_t size = draco.size();
+    while (size >= 0x80) {
+      out.push_back(static_cast<uint8_t>(size | 0x80));
+      size >>= 7;
+    }
+    out.push_back(static_cast<uint8_t>(size));
+    uint32_t crc = 0xFFFFFFFFu;
+    for (uint8_t b : draco) {
+      crc ^= b;
+      for (int k = 0; k < 8; ++k) crc = (crc & 1) ? 0xEDB88320u ^ (crc >> 1) : crc >> 1;
+    }
+    crc ^= 0xFFFFFFFFu;
+    for (int i = 0; i < 4; ++i) out.push_back(static_cast<uint8_t>(crc >> (8 * i)));
+    out.insert(out.end(), draco.begin(), draco.end());
+    return out;
+  };
+  // Header: variant, varint V (48 < 128), varint T (2 bytes for 96). Then varint size, crc.
+  const std::vector<uint8_t> header(encoded.bytes.begin(), encoded.bytes.begin() + 3);
+  ASSERT_EQ(header[1], m.vertex_count);
+  size_t pos = 3;
+  uint64_t size = 0;
+  for (int shift = 0;; shift += 7) {
+    const uint8_t b = encoded.bytes[pos++];
+    size |= uint64_t{b & 0x7Fu} << shift;
+    if (!(b & 0x80)) break;
+  }
+  pos += 4;
+  const std::vector<uint8_t> draco(encoded.bytes.begin() + pos, encoded.bytes.end());
+  ASSERT_EQ(draco.size(), size);
+  ASSERT_EQ(reencode(draco, header), encoded.bytes);  // the helper reproduces the format
+  std::mt19937 rng(5);
+  for (int trial = 0; trial < 300; ++trial) {
+    std::vector<uint8_t> damaged = draco;
+    if (trial % 3 == 0) {
+      damaged.resize(rng() % damaged.size());
+    } else {
+      damaged[rng() % damaged.size()] ^= static_cast<uint8_t>(1 + rng() % 255);
+    }
+    ExpectErrorOrValidMesh(reencode(damaged, header));
+  }
+}
+
+TEST(KeyFrameCodec, CountsBeyondLimitsAreRefused) {
+  const KeyFrameEncoding encoded = EncodeOrDie(GridMesh(8, 6));
+  KeyFrameLimits limits;
+  limits.max_vertices = 10;
+  EXPECT_EQ(DecodeKeyFrame(encoded.bytes, limits).status().code(), StatusCode::kResourceExhausted);
+  limits = {};
+  limits.max_triangles = 10;
+  EXPECT_EQ(DecodeKeyFrame(encoded.bytes, limits).status().code(), StatusCode::kResourceExhausted);
+  // A header claiming 2^40 vertices is refused before anything is allocated.
+  const std::vector<uint8_t> huge = {0, 0x80, 0x80, 0x80, 0x80, 0x80, 0x20, 0};
+  EXPECT_EQ(DecodeKeyFrame(huge).status().code(), StatusCode::kResourceExhausted);
+}
+
+TEST(KeyFrameCodec, UnknownVariantIsUnsupported) {
+  std::vector<uint8_t> bytes = EncodeOrDie(GridMesh(3, 3)).bytes;
+  bytes[0] = 7;
+  auto decoded = DecodeKeyFrame(bytes);
+  EXPECT_EQ(decoded.status().code(), StatusCode::kUnsupported);
+  EXPECT_NE(decoded.status().message().find("variant"), std::string::npos);
+}
+
+// The real key frames: exact connectivity and order, bounded error; prints the byte counts of
+// both variants (the figures in the report).
+void CheckSharedKeyFrame(const std::filesystem::path& folder, const std::string& name) {
+  const TestMesh m = ReadObjFrame(folder / "1.obj");
+  ASSERT_GT(m.vertex_count, 0) << folder;
+  ASSERT_FALSE(m.triangles.empty()) << folder;
+  const KeyFrameEncoding encoded = EncodeOrDie(m);
+  ExpectExactRoundTrip(m);
+  std::printf(
+      "[ keyframe ] %s V=%d T=%zu bits=14 level=7: sequential %lld B, edgebreaker %lld B"
+      " (draco %lld + permutations %lld when chosen), chosen %s %lld B\n",
+      name.c_str(), m.vertex_count, m.triangles.size(),
+      static_cast<long long>(encoded.sizes.sequential_total_bytes),
+      static_cast<long long>(encoded.sizes.edgebreaker_total_bytes),
+      static_cast<long long>(encoded.sizes.draco_bytes),
+      static_cast<long long>(encoded.sizes.permutation_bytes),
+      encoded.variant == KeyFrameVariant::kEdgebreaker ? "edgebreaker" : "sequential",
+      static_cast<long long>(encoded.sizes.total_bytes));
+  EXPECT_GT(encoded.sizes.edgebreaker_total_bytes, 0) << "edgebreaker was not exact on " << name;
+}
+
+TEST(KeyFrameShared, CowKeyFrameRoundTrips) {
+  FAMC_REQUIRE_SHARED_SEQUENCE(folder, "cow");
+  CheckSharedKeyFrame(folder, "cow");
+}
+
+TEST(KeyFrameShared, DanceKeyFrameRoundTrips) {
+  FAMC_REQUIRE_SHARED_SEQUENCE(folder, "dance");
+  CheckSharedKeyFrame(folder, "dance");
+}
+
+TEST(KeyFrameShared, ChickenCrossingKeyFrameRoundTrips) {
+  FAMC_REQUIRE_SHARED_SEQUENCE(folder, "chicken-crossing");
+  CheckSharedKeyFrame(folder, "chicken-crossing");
+}
+
 }  // namespace
 }  // namespace famc
