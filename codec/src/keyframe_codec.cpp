@@ -11,6 +11,7 @@
 #include <unordered_map>
 #include <utility>
 
+#include "crc32.h"
 #include "draco/compression/decode.h"
 #include "draco/compression/encode.h"
 #include "draco/compression/entropy/symbol_decoding.h"
@@ -23,22 +24,7 @@ namespace famc {
 namespace {
 
 // ---------------------------------------------------------------------------------------------
-// Byte helpers: CRC32 (IEEE, reflected 0xEDB88320), varints, a bounds-checked reader.
-
-uint32_t KeyFrameCrc32(std::span<const uint8_t> data) {
-  static const std::array<uint32_t, 256> table = [] {
-    std::array<uint32_t, 256> t{};
-    for (uint32_t i = 0; i < 256; ++i) {
-      uint32_t c = i;
-      for (int k = 0; k < 8; ++k) c = (c & 1) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
-      t[i] = c;
-    }
-    return t;
-  }();
-  uint32_t crc = 0xFFFFFFFFu;
-  for (uint8_t b : data) crc = table[(crc ^ b) & 0xFF] ^ (crc >> 8);
-  return crc ^ 0xFFFFFFFFu;
-}
+// Byte helpers: varints, CRC-checked blocks, a bounds-checked reader.
 
 void PutVarint(uint64_t value, std::vector<uint8_t>& out) {
   while (value >= 0x80) {
@@ -55,7 +41,7 @@ void PutU32(uint32_t value, std::vector<uint8_t>& out) {
 // Appends varint(size), u32 crc, then the block.
 void PutCheckedBlock(std::span<const uint8_t> block, std::vector<uint8_t>& out) {
   PutVarint(block.size(), out);
-  PutU32(KeyFrameCrc32(block), out);
+  PutU32(Crc32(block), out);
   out.insert(out.end(), block.begin(), block.end());
 }
 
@@ -98,7 +84,7 @@ class ByteReader {
     }
     *block = bytes_.subspan(pos_, size);
     pos_ += size;
-    if (KeyFrameCrc32(*block) != crc) {
+    if (Crc32(*block) != crc) {
       return CorruptDataError(std::string("key frame: CRC32 mismatch in block '") + field + "'");
     }
     return Status::Ok();
