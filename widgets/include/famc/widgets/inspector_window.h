@@ -1,0 +1,100 @@
+// famc/widgets/inspector_window.h: the main window of FAMC Inspector.
+//
+// Original (left) and decoded (right) animation views with one shared camera, a timeline
+// below them, File > Open (file or folder). Loading runs on a worker thread (QtConcurrent) with
+// a progress bar in the status bar; a failed load shows a (non-blocking) message box with the
+// Status message and keeps the previous animation. Until the codec fills the decoded side it
+// shows the original. Window geometry is stored with QSettings (organisation and application
+// name of the QCoreApplication). GUI thread only.
+#pragma once
+
+#include <QFutureWatcher>
+#include <QMainWindow>
+#include <memory>
+
+#include "famc/animation.h"
+#include "famc/status.h"
+#include "famc/widgets/animation_loader.h"
+
+class QLabel;
+class QProgressBar;
+class QSplitter;
+
+namespace famc {
+class CancellationToken;
+}
+
+namespace famc::widgets {
+
+class AnimationView;
+class TimelineWidget;
+
+class InspectorWindow : public QMainWindow {
+  Q_OBJECT
+
+ public:
+  // `loader` reads files for openPath() (usually ReadAnimationLoader()).
+  explicit InspectorWindow(AnimationLoader loader, QWidget* parent = nullptr);
+  // Cancels a running load and waits for it.
+  ~InspectorWindow() override;
+
+  // Shows `animation` as the original and, until setDecoded(), also as the decoded side; resets
+  // the timeline and the camera. An invalid animation is refused (returned Status) and the
+  // previous one stays.
+  Status setOriginal(std::shared_ptr<const Animation> animation);
+  Status setOriginal(const Animation& animation);
+  // Shows the decoded animation on the right (same camera and timeline frame). The original
+  // must be shown first and have the same vertex count; otherwise InvalidArgument.
+  Status setDecoded(std::shared_ptr<const Animation> animation);
+  Status setDecoded(const Animation& animation);
+
+  // Starts loading `path` (a mesh/point-cache file or a folder of frames) in the background.
+  // Returns false, doing nothing, while another load runs. Emits loadFinished when done.
+  bool openPath(const QString& path);
+  bool isLoading() const;
+
+  // The whole window as an image, the OpenGL views included (device pixels).
+  QImage screenshot();
+
+  AnimationView* originalView() const { return original_view_; }
+  AnimationView* decodedView() const { return decoded_view_; }
+  TimelineWidget* timeline() const { return timeline_; }
+  // The path of the animation shown (empty for in-memory ones).
+  const QString& currentPath() const { return current_path_; }
+
+ public slots:
+  void resetCamera();
+  void showOpenFileDialog();
+  void showOpenFolderDialog();
+
+ signals:
+  // ok: the animation at `path` is shown; otherwise `message` is the Status text shown.
+  void loadFinished(bool ok, const QString& path, const QString& message);
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
+
+ private:
+  struct LoadResult;
+  void CreateActions();
+  void OnLoadFinished();
+  void ShowError(const QString& title, const QString& message);
+  void SaveSettings() const;
+  void RestoreSettings();
+
+  AnimationLoader loader_;
+  AnimationView* original_view_;
+  AnimationView* decoded_view_;
+  QLabel* original_title_;
+  QLabel* decoded_title_;
+  QSplitter* splitter_;
+  TimelineWidget* timeline_;
+  QProgressBar* progress_bar_;
+  QLabel* info_label_;
+  QString current_path_;
+  QString loading_path_;
+  std::shared_ptr<CancellationToken> cancel_;
+  QFutureWatcher<std::shared_ptr<LoadResult>> watcher_;
+};
+
+}  // namespace famc::widgets

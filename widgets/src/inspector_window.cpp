@@ -1,0 +1,291 @@
+#include "famc/widgets/inspector_window.h"
+
+#include <QAction>
+#include <QCloseEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QPainter>
+#include <QProgressBar>
+#include <QSettings>
+#include <QSplitter>
+#include <QStatusBar>
+#include <QVBoxLayout>
+#include <QtConcurrent/QtConcurrentRun>
+#include <array>
+#include <exception>
+
+#include "famc/progress.h"
+#include "famc/widgets/animation_view.h"
+#include "famc/widgets/timeline_widget.h"
+
+namespace famc::widgets {
+
+struct InspectorWindow::LoadResult {
+  StatusOr<Animation> animation = InternalError("not loaded");
+};
+
+namespace {
+
+constexpr const char* kGeometryKey = "inspector/geometry";
+constexpr const char* kSplitterKey = "inspector/splitter";
+
+QWidget* TitledPanel(QLabel* title, QWidget* body, QWidget* parent) {
+  auto* panel = new QWidget(parent);
+  auto* layout = new QVBoxLayout(panel);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->setSpacing(2);
+  title->setAlignment(Qt::AlignCenter);
+  layout->addWidget(title);
+  layout->addWidget(body, 1);
+  return panel;
+}
+
+QString Describe(const Animation& animation) {
+  return QObject::tr("%1 vertices, %2 triangles, %3 frames at %4 fps")
+      .arg(animation.vertex_count)
+      .arg(animation.triangles.size())
+      .arg(animation.frame_count)
+      .arg(animation.frame_rate, 0, 'g', 4);
+}
+
+}  // namespace
+
+InspectorWindow::InspectorWindow(AnimationLoader loader, QWidget* parent)
+    : QMainWindow(parent), loader_(std::move(loader)) {
+  setWindowTitle(tr("FAMC Inspector"));
+  original_view_ = new AnimationView(this);
+  original_view_->setObjectName("originalView");
+  decoded_view_ = new AnimationView(this);
+  decoded_view_->setObjectName("decodedView");
+  std::array<VtkViewWidget*, 2> views = {original_view_, decoded_view_};
+  ShareCamera(views);
+
+  original_title_ = new QLabel(tr("Original"), this);
+  decoded_title_ = new QLabel(tr("Decoded"), this);
+  splitter_ = new QSplitter(Qt::Horizontal, this);
+  splitter_->addWidget(TitledPanel(original_title_, original_view_, splitter_));
+  splitter_->addWidget(TitledPanel(decoded_title_, decoded_view_, splitter_));
+  splitter_->setChildrenCollapsible(false);
+
+  timeline_ = new TimelineWidget(this);
+  connect(timeline_, &TimelineWidget::frameChanged, this, [this](int frame) {
+    original_view_->setFrame(frame);
+    decoded_view_->setFrame(frame);
+  });
+
+  auto* central = new QWidget(this);
+  auto* layout = new QVBoxLayout(central);
+  layout->setContentsMargins(4, 4, 4, 0);
+  layout->addWidget(splitter_, 1);
+  layout->addWidget(timeline_);
+  setCentralWidget(central);
+
+  info_label_ = new QLabel(tr("Open an animation (File > Open)"), this);
+  progress_bar_ = new QProgressBar(this);
+  progress_bar_->setRange(0, 100);
+  progress_bar_->setMaximumWidth(220);
+  progress_bar_->setVisible(false);
+  statusBar()->addWidget(info_label_, 1);
+  statusBar()->addPermanentWidget(progress_bar_);
+
+  connect(&watcher_, &QFutureWatcher<std::shared_ptr<LoadResult>>::finished, this,
+          &InspectorWindow::OnLoadFinished);
+  CreateActions();
+  resize(1280, 760);
+  RestoreSettings();
+}
+
+InspectorWindow::~InspectorWindow() {
+  if (cancel_) cancel_->Cancel();
+  watcher_.waitForFinished();
+}
+
+void InspectorWindow::CreateActions() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  QAction* open_file = file->addAction(tr("&Open File..."), this,
+                                       &InspectorWindow::showOpenFileDialog);
+  open_file->setShortcut(QKeySequence::Open);
+  QAction* open_folder = file->addAction(tr("Open &Folder..."), this,
+                                         &InspectorWindow::showOpenFolderDialog);
+  open_folder->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
+  file->addSeparator();
+  QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
+  quit->setShortcut(QKeySequence::Quit);
+
+  QMenu* view = menuBar()->addMenu(tr("&View"));
+  QAction* reset = view->addAction(tr("&Reset Camera"), this, &InspectorWindow::resetCamera);
+  reset->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
+
+  // Window-wide shortcuts: they win over the focused view's own key handling.
+  QMenu* playback = menuBar()->addMenu(tr("&Playback"));
+  QAction* play = playback->addAction(tr("Play / Pause"), timeline_, &TimelineWidget::togglePlay);
+  play->setShortcut(QKeySequence(Qt::Key_Space));
+  QAction* next = playback->addAction(tr("Next Frame"), timeline_, &TimelineWidget::stepForward);
+  next->setShortcut(QKeySequence(Qt::Key_Right));
+  QAction* previous =
+      playback->addAction(tr("Previous Frame"), timeline_, &TimelineWidget::stepBackward);
+  previous->setShortcut(QKeySequence(Qt::Key_Left));
+  for (QAction* action : {play, next, previous}) action->setShortcutContext(Qt::WindowShortcut);
+}
+
+Status InspectorWindow::setOriginal(const Animation& animation) {
+  return setOriginal(std::make_shared<const Animation>(animation));
+}
+
+Status InspectorWindow::setOriginal(std::shared_ptr<const Animation> animation) {
+  if (animation == nullptr) return InvalidArgumentError("no animation given");
+  if (Status status = animation->Validate(); !status.ok()) return status;
+  timeline_->pause();
+  (void)original_view_->setAnimation(animation);
+  (void)decoded_view_->setAnimation(animation);
+  decoded_title_->setText(tr("Decoded (not encoded yet: showing the original)"));
+  timeline_->setFrameCount(animation->frame_count, animation->frame_rate);
+  const QString name = QString::fromStdString(animation->name);
+  setWindowTitle(name.isEmpty() ? tr("FAMC Inspector") : tr("FAMC Inspector - %1").arg(name));
+  info_label_->setText(Describe(*animation));
+  resetCamera();
+  return Status::Ok();
+}
+
+Status InspectorWindow::setDecoded(const Animation& animation) {
+  return setDecoded(std::make_shared<const Animation>(animation));
+}
+
+Status InspectorWindow::setDecoded(std::shared_ptr<const Animation> animation) {
+  if (animation == nullptr) return InvalidArgumentError("no decoded animation given");
+  const auto& original = original_view_->animation();
+  if (original == nullptr) return InvalidArgumentError("no original animation is shown");
+  if (animation->vertex_count != original->vertex_count) {
+    return InvalidArgumentError("decoded animation has " +
+                                std::to_string(animation->vertex_count) +
+                                " vertices, the original " +
+                                std::to_string(original->vertex_count));
+  }
+  if (Status status = decoded_view_->setAnimation(animation); !status.ok()) {
+    (void)decoded_view_->setAnimation(original);
+    return status;
+  }
+  decoded_view_->setFrame(timeline_->frame());
+  decoded_title_->setText(tr("Decoded"));
+  return Status::Ok();
+}
+
+bool InspectorWindow::isLoading() const { return watcher_.isRunning(); }
+
+bool InspectorWindow::openPath(const QString& path) {
+  if (isLoading()) return false;
+  loading_path_ = path;
+  cancel_ = std::make_shared<CancellationToken>();
+  ProgressContext progress;
+  progress.cancel = cancel_;
+  QPointer<QProgressBar> bar = progress_bar_;
+  // Called on the worker thread: hop to the GUI thread (the window outlives the load).
+  progress.progress = [bar](double fraction, std::string_view) {
+    QMetaObject::invokeMethod(
+        bar, [bar, fraction] {
+          if (bar) bar->setValue(static_cast<int>(fraction * 100));
+        },
+        Qt::QueuedConnection);
+  };
+  progress_bar_->setValue(0);
+  progress_bar_->setVisible(true);
+  info_label_->setText(tr("Loading %1...").arg(path));
+
+  const std::filesystem::path file = path.toStdString();
+  AnimationLoader loader = loader_;
+  watcher_.setFuture(QtConcurrent::run([loader, file, progress]() {
+    auto result = std::make_shared<LoadResult>();
+    try {
+      if (!loader) {
+        result->animation = InternalError("the inspector has no animation loader");
+      } else {
+        result->animation = loader(file, progress);
+      }
+    } catch (const std::exception& e) {
+      result->animation = InternalError(std::string("loading failed: ") + e.what());
+    } catch (...) {
+      result->animation = InternalError("loading failed with an unknown exception");
+    }
+    return result;
+  }));
+  return true;
+}
+
+void InspectorWindow::OnLoadFinished() {
+  progress_bar_->setVisible(false);
+  const QString path = loading_path_;
+  std::shared_ptr<LoadResult> result = watcher_.result();
+  Status status = result->animation.status();
+  if (status.ok()) {
+    Animation animation = std::move(result->animation).value();
+    if (animation.name.empty()) animation.name = QFileInfo(path).fileName().toStdString();
+    status = setOriginal(std::make_shared<const Animation>(std::move(animation)));
+  }
+  if (!status.ok()) {
+    const QString message = QString::fromStdString(status.ToString());
+    info_label_->setText(original_view_->animation() ? Describe(*original_view_->animation())
+                                                     : tr("Open an animation (File > Open)"));
+    ShowError(tr("Cannot open %1").arg(path), message);
+    emit loadFinished(false, path, message);
+    return;
+  }
+  current_path_ = path;
+  emit loadFinished(true, path, QString());
+}
+
+void InspectorWindow::ShowError(const QString& title, const QString& message) {
+  auto* box = new QMessageBox(QMessageBox::Critical, title, message, QMessageBox::Ok, this);
+  box->setObjectName("loadErrorBox");
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  box->open();
+}
+
+void InspectorWindow::resetCamera() {
+  std::array<AnimationView*, 2> views = {original_view_, decoded_view_};
+  ResetCameraToAnimations(views);
+}
+
+void InspectorWindow::showOpenFileDialog() {
+  const QString path = QFileDialog::getOpenFileName(
+      this, tr("Open Animation"), QString(),
+      tr("Animations (*.obj *.off *.ply *.wrl *.pc2 *.mdd);;All files (*)"));
+  if (!path.isEmpty()) openPath(path);
+}
+
+void InspectorWindow::showOpenFolderDialog() {
+  const QString path = QFileDialog::getExistingDirectory(this, tr("Open Folder of Frames"));
+  if (!path.isEmpty()) openPath(path);
+}
+
+QImage InspectorWindow::screenshot() {
+  QImage image = grab().toImage().convertToFormat(QImage::Format_RGBA8888);
+  QPainter painter(&image);
+  // QWidget::grab may not include QOpenGLWidget content; paint the views' framebuffers over it.
+  for (AnimationView* view : {original_view_, decoded_view_}) {
+    const QPoint origin = view->mapTo(this, QPoint(0, 0));
+    painter.drawImage(QRect(origin, view->size()), view->screenshot());
+  }
+  return image;
+}
+
+void InspectorWindow::closeEvent(QCloseEvent* event) {
+  SaveSettings();
+  QMainWindow::closeEvent(event);
+}
+
+void InspectorWindow::SaveSettings() const {
+  QSettings settings;
+  settings.setValue(kGeometryKey, saveGeometry());
+  settings.setValue(kSplitterKey, splitter_->saveState());
+}
+
+void InspectorWindow::RestoreSettings() {
+  QSettings settings;
+  if (settings.contains(kGeometryKey)) restoreGeometry(settings.value(kGeometryKey).toByteArray());
+  if (settings.contains(kSplitterKey)) splitter_->restoreState(settings.value(kSplitterKey).toByteArray());
+}
+
+}  // namespace famc::widgets
