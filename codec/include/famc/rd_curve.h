@@ -1,0 +1,41 @@
+// famc/rd_curve.h: rate-distortion curves and how two of them compare.
+//
+// A curve is a set of (rate, distortion) points in any order, e.g. bpfv and KG or STED. The
+// comparisons sort the points by rate themselves. Units are whatever the caller uses, the same
+// for both curves. All functions are pure and thread-safe.
+//
+// Errors (InvalidArgument, naming the curve and point): fewer than 2 points, a non-finite or
+// non-positive rate or distortion, two points with the same rate (or, for the BD-rate, the same
+// distortion; apply ParetoFront first to clean a sweep), or curves whose ranges do not overlap.
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "famc/status.h"
+
+namespace famc {
+
+struct RdPoint {
+  double rate = 0;        // e.g. bits per frame and vertex
+  double distortion = 0;  // e.g. KG or STED; lower is better
+};
+
+// The points that no other point beats (lower or equal rate and strictly lower distortion),
+// sorted by increasing rate with strictly decreasing distortion. Of several points with equal
+// rate only the lowest distortion is kept.
+std::vector<RdPoint> ParetoFront(std::span<const RdPoint> points);
+
+// The paper's Table 2 measure: the mean over the shared rate interval [max(min rates),
+// min(max rates)] of (D_a(R) - D_b(R)) / D_a(R), both curves interpolated piecewise linearly in
+// rate. In percent; positive means curve b has the lower distortion. Integrated piece by piece
+// with composite Simpson's rule (error far below 1e-9 for piecewise-linear curves).
+StatusOr<double> MeanRelativeDistortionGap(std::span<const RdPoint> a, std::span<const RdPoint> b);
+
+// Bjøntegaard delta rate of b against a, in percent: exp(mean over the shared quality interval of
+// ln R_b(q) - ln R_a(q)) - 1, with quality q = -log10(distortion). ln R(q) is a least-squares
+// cubic in q when the curve has at least 4 points, piecewise linear in q otherwise. Negative
+// means b needs less rate for the same distortion.
+StatusOr<double> BjontegaardDeltaRate(std::span<const RdPoint> a, std::span<const RdPoint> b);
+
+}  // namespace famc
