@@ -14,12 +14,12 @@ struct Samples {
   std::vector<double> x, y;
 };
 
-Status CheckPoints(std::span<const RdPoint> points, const char* name) {
+Status CheckPoints(std::span<const RdCurvePoint> points, const char* name) {
   if (points.size() < 2)
     return InvalidArgumentError(std::string("RD curve ") + name + " has " +
                                 std::to_string(points.size()) + " point(s); at least 2 are needed");
   for (size_t i = 0; i < points.size(); ++i) {
-    const RdPoint& p = points[i];
+    const RdCurvePoint& p = points[i];
     if (!std::isfinite(p.rate) || !std::isfinite(p.distortion) || p.rate <= 0 || p.distortion <= 0)
       return InvalidArgumentError(std::string("RD curve ") + name + ", point " + std::to_string(i) +
                                   ": rate " + std::to_string(p.rate) + " and distortion " +
@@ -102,23 +102,24 @@ double IntegrateLogRate(const Samples& s, double lo, double hi) {
 
 }  // namespace
 
-std::vector<RdPoint> ParetoFront(std::span<const RdPoint> points) {
-  std::vector<RdPoint> sorted(points.begin(), points.end());
-  std::sort(sorted.begin(), sorted.end(), [](const RdPoint& p, const RdPoint& q) {
+std::vector<RdCurvePoint> ParetoFront(std::span<const RdCurvePoint> points) {
+  std::vector<RdCurvePoint> sorted(points.begin(), points.end());
+  std::sort(sorted.begin(), sorted.end(), [](const RdCurvePoint& p, const RdCurvePoint& q) {
     return p.rate != q.rate ? p.rate < q.rate : p.distortion < q.distortion;
   });
-  std::vector<RdPoint> front;
-  for (const RdPoint& p : sorted)
+  std::vector<RdCurvePoint> front;
+  for (const RdCurvePoint& p : sorted)
     if (front.empty() || p.distortion < front.back().distortion) front.push_back(p);
   return front;
 }
 
-StatusOr<double> MeanRelativeDistortionGap(std::span<const RdPoint> a, std::span<const RdPoint> b) {
+StatusOr<double> MeanRelativeDistortionGap(std::span<const RdCurvePoint> a,
+                                           std::span<const RdCurvePoint> b) {
   FAMC_RETURN_IF_ERROR(CheckPoints(a, "a"));
   FAMC_RETURN_IF_ERROR(CheckPoints(b, "b"));
-  auto by_rate = [](std::span<const RdPoint> points) {
+  auto by_rate = [](std::span<const RdCurvePoint> points) {
     std::vector<std::pair<double, double>> xy;
-    for (const RdPoint& p : points) xy.emplace_back(p.rate, p.distortion);
+    for (const RdCurvePoint& p : points) xy.emplace_back(p.rate, p.distortion);
     return xy;
   };
   FAMC_ASSIGN_OR_RETURN(const Samples curve_a, SortedSamples(by_rate(a), "a", "rate"));
@@ -149,12 +150,14 @@ StatusOr<double> MeanRelativeDistortionGap(std::span<const RdPoint> a, std::span
   return 100.0 * integral / (hi - lo);
 }
 
-StatusOr<double> BjontegaardDeltaRate(std::span<const RdPoint> a, std::span<const RdPoint> b) {
+StatusOr<double> BjontegaardDeltaRate(std::span<const RdCurvePoint> a,
+                                      std::span<const RdCurvePoint> b) {
   FAMC_RETURN_IF_ERROR(CheckPoints(a, "a"));
   FAMC_RETURN_IF_ERROR(CheckPoints(b, "b"));
-  auto by_quality = [](std::span<const RdPoint> points) {
+  auto by_quality = [](std::span<const RdCurvePoint> points) {
     std::vector<std::pair<double, double>> xy;
-    for (const RdPoint& p : points) xy.emplace_back(-std::log10(p.distortion), std::log(p.rate));
+    for (const RdCurvePoint& p : points)
+      xy.emplace_back(-std::log10(p.distortion), std::log(p.rate));
     return xy;
   };
   FAMC_ASSIGN_OR_RETURN(const Samples curve_a, SortedSamples(by_quality(a), "a", "quality"));

@@ -10,22 +10,23 @@ namespace famc {
 namespace {
 
 // A convex, decreasing KG-like curve.
-std::vector<RdPoint> CurveA() {
+std::vector<RdCurvePoint> CurveA() {
   return {{1.0, 0.9}, {1.5, 0.5}, {2.0, 0.3}, {3.0, 0.15}, {4.0, 0.1}};
 }
 
-std::vector<RdPoint> ScaledDistortion(std::vector<RdPoint> c, double factor) {
-  for (RdPoint& p : c) p.distortion *= factor;
+std::vector<RdCurvePoint> ScaledDistortion(std::vector<RdCurvePoint> c, double factor) {
+  for (RdCurvePoint& p : c) p.distortion *= factor;
   return c;
 }
-std::vector<RdPoint> ScaledRate(std::vector<RdPoint> c, double factor) {
-  for (RdPoint& p : c) p.rate *= factor;
+std::vector<RdCurvePoint> ScaledRate(std::vector<RdCurvePoint> c, double factor) {
+  for (RdCurvePoint& p : c) p.rate *= factor;
   return c;
 }
 
 TEST(ParetoFront, KeepsOnlyUndominatedPointsSortedByRate) {
-  const std::vector<RdPoint> sweep = {{3, 0.2}, {1, 1.0}, {2, 0.5}, {2.5, 0.6}, {2, 0.4}, {4, 0.2}};
-  const std::vector<RdPoint> front = ParetoFront(sweep);
+  const std::vector<RdCurvePoint> sweep = {{3, 0.2},   {1, 1.0}, {2, 0.5},
+                                           {2.5, 0.6}, {2, 0.4}, {4, 0.2}};
+  const std::vector<RdCurvePoint> front = ParetoFront(sweep);
   ASSERT_EQ(front.size(), 3u);
   EXPECT_EQ(front[0].rate, 1);
   EXPECT_EQ(front[1].rate, 2);
@@ -58,36 +59,36 @@ TEST(RdCompare, DoubledDistortionGivesMinusHundredPercent) {
 // a: (1, 4) - (3, 2), so D_a = 5 - R; b: (2, 1) - (4, 1), D_b = 1. Shared interval [2, 3]:
 // mean of 1 - 1/(5 - R) = 1 - ln(3/2) = 0.5945348918918356.
 TEST(RdCompare, HandComputedPartialOverlap) {
-  const std::vector<RdPoint> a = {{3, 2}, {1, 4}};  // unsorted on purpose
-  const std::vector<RdPoint> b = {{2, 1}, {4, 1}};
+  const std::vector<RdCurvePoint> a = {{3, 2}, {1, 4}};  // unsorted on purpose
+  const std::vector<RdCurvePoint> b = {{2, 1}, {4, 1}};
   auto gap = MeanRelativeDistortionGap(a, b);
   ASSERT_TRUE(gap.ok()) << gap.status().ToString();
   EXPECT_NEAR(*gap, 59.45348918918356, 1e-8);
 }
 
 TEST(RdCompare, NonOverlappingCurvesAreAnError) {
-  const std::vector<RdPoint> a = {{1, 2}, {2, 1}};
-  const std::vector<RdPoint> b = {{3, 2}, {4, 1}};
+  const std::vector<RdCurvePoint> a = {{1, 2}, {2, 1}};
+  const std::vector<RdCurvePoint> b = {{3, 2}, {4, 1}};
   auto gap = MeanRelativeDistortionGap(a, b);
   ASSERT_FALSE(gap.ok());
   EXPECT_NE(gap.status().message().find("do not overlap"), std::string::npos);
 }
 
 TEST(RdCompare, SinglePointCurveIsAnError) {
-  const std::vector<RdPoint> one = {{1, 2}};
+  const std::vector<RdCurvePoint> one = {{1, 2}};
   auto gap = MeanRelativeDistortionGap(CurveA(), one);
   ASSERT_FALSE(gap.ok());
   EXPECT_NE(gap.status().message().find("curve b"), std::string::npos) << gap.status().message();
 }
 
 TEST(RdCompare, NonPositiveDistortionIsAnError) {
-  const std::vector<RdPoint> bad = {{1, 2}, {2, 0}};
+  const std::vector<RdCurvePoint> bad = {{1, 2}, {2, 0}};
   EXPECT_FALSE(MeanRelativeDistortionGap(bad, CurveA()).ok());
   EXPECT_FALSE(BjontegaardDeltaRate(bad, CurveA()).ok());
 }
 
 TEST(RdCompare, DuplicateRateIsAnError) {
-  const std::vector<RdPoint> duplicate = {{1, 2}, {1, 1}, {2, 0.5}};
+  const std::vector<RdCurvePoint> duplicate = {{1, 2}, {1, 1}, {2, 0.5}};
   auto gap = MeanRelativeDistortionGap(duplicate, CurveA());
   ASSERT_FALSE(gap.ok());
   EXPECT_NE(gap.status().message().find("rate"), std::string::npos);
@@ -101,7 +102,7 @@ TEST(BjontegaardDeltaRate, RateScaledByPointEightGivesMinusTwentyPercentCubic) {
 }
 
 TEST(BjontegaardDeltaRate, RateScaledByPointEightGivesMinusTwentyPercentLinear) {
-  const std::vector<RdPoint> a = {{1.0, 0.9}, {2.0, 0.3}, {4.0, 0.1}};  // 3 points: piecewise
+  const std::vector<RdCurvePoint> a = {{1.0, 0.9}, {2.0, 0.3}, {4.0, 0.1}};  // 3 points: piecewise
   auto bd = BjontegaardDeltaRate(a, ScaledRate(a, 0.8));
   ASSERT_TRUE(bd.ok()) << bd.status().ToString();
   EXPECT_NEAR(*bd, -20.0, 1e-9);
@@ -117,16 +118,16 @@ TEST(BjontegaardDeltaRate, ReverseComparisonGivesPlusTwentyFivePercent) {
 // q in [1.5, 3] with ln R = ln 2 (constant up to 1e-12). Over the shared [1.5, 2], a averages
 // 0.75 ln 4, so BD = exp(ln 2 - 0.75 ln 4) - 1 = 2 / 4^0.75 - 1 = -0.29289321881345254.
 TEST(BjontegaardDeltaRate, HandComputedPartialOverlap) {
-  const std::vector<RdPoint> a = {{1.0, 0.1}, {4.0, 0.01}};
-  const std::vector<RdPoint> b = {{2.0, std::pow(10.0, -1.5)}, {2.0 + 1e-12, 0.001}};
+  const std::vector<RdCurvePoint> a = {{1.0, 0.1}, {4.0, 0.01}};
+  const std::vector<RdCurvePoint> b = {{2.0, std::pow(10.0, -1.5)}, {2.0 + 1e-12, 0.001}};
   auto bd = BjontegaardDeltaRate(a, b);
   ASSERT_TRUE(bd.ok()) << bd.status().ToString();
   EXPECT_NEAR(*bd, -29.289321881345254, 1e-6);
 }
 
 TEST(BjontegaardDeltaRate, NonOverlappingQualityIsAnError) {
-  const std::vector<RdPoint> a = {{1, 1.0}, {2, 0.5}};
-  const std::vector<RdPoint> b = {{1, 0.1}, {2, 0.05}};
+  const std::vector<RdCurvePoint> a = {{1, 1.0}, {2, 0.5}};
+  const std::vector<RdCurvePoint> b = {{1, 0.1}, {2, 0.05}};
   auto bd = BjontegaardDeltaRate(a, b);
   ASSERT_FALSE(bd.ok());
   EXPECT_NE(bd.status().message().find("do not overlap"), std::string::npos);

@@ -16,7 +16,9 @@
 
 namespace famc {
 
-struct RdPoint {
+// One point of a curve. (Not called RdPoint: famc/rd_sweep.h already defines famc::RdPoint, the
+// full record of one encoder run; use {p.bpfv_no_key, p.kg} to build a curve from a sweep.)
+struct RdCurvePoint {
   double rate = 0;        // e.g. bits per frame and vertex
   double distortion = 0;  // e.g. KG or STED; lower is better
 };
@@ -24,18 +26,20 @@ struct RdPoint {
 // The points that no other point beats (lower or equal rate and strictly lower distortion),
 // sorted by increasing rate with strictly decreasing distortion. Of several points with equal
 // rate only the lowest distortion is kept.
-std::vector<RdPoint> ParetoFront(std::span<const RdPoint> points);
+std::vector<RdCurvePoint> ParetoFront(std::span<const RdCurvePoint> points);
 
 // The paper's Table 2 measure: the mean over the shared rate interval [max(min rates),
 // min(max rates)] of (D_a(R) - D_b(R)) / D_a(R), both curves interpolated piecewise linearly in
 // rate. In percent; positive means curve b has the lower distortion. Integrated piece by piece
 // with composite Simpson's rule (error far below 1e-9 for piecewise-linear curves).
-StatusOr<double> MeanRelativeDistortionGap(std::span<const RdPoint> a, std::span<const RdPoint> b);
+StatusOr<double> MeanRelativeDistortionGap(std::span<const RdCurvePoint> a,
+                                           std::span<const RdCurvePoint> b);
 
 // Bjøntegaard delta rate of b against a, in percent: exp(mean over the shared quality interval of
 // ln R_b(q) - ln R_a(q)) - 1, with quality q = -log10(distortion). ln R(q) is a least-squares
 // cubic in q when the curve has at least 4 points, piecewise linear in q otherwise. Negative
 // means b needs less rate for the same distortion.
-StatusOr<double> BjontegaardDeltaRate(std::span<const RdPoint> a, std::span<const RdPoint> b);
+StatusOr<double> BjontegaardDeltaRate(std::span<const RdCurvePoint> a,
+                                      std::span<const RdCurvePoint> b);
 
 }  // namespace famc
