@@ -60,6 +60,16 @@ famc::SegmentationOptions Improved() {
   o.neighbour_inclusion = true;
   return o;
 }
+famc::SegmentationOptions ClosestPairsOnly() {
+  famc::SegmentationOptions o;
+  o.virtual_edges = famc::VirtualEdgeMode::kClosestAveragePair;
+  return o;
+}
+famc::SegmentationOptions NeighbourInclusionOnly() {
+  famc::SegmentationOptions o;
+  o.neighbour_inclusion = true;
+  return o;
+}
 famc::SegmentationOptions WithTarget(famc::SegmentationOptions o, int32_t target,
                                      famc::CollapseCost cost) {
   o.target_clusters = target;
@@ -100,6 +110,21 @@ BENCHMARK_CAPTURE(Segment, chicken_original_60, "chicken-crossing",
     ->Iterations(1);
 BENCHMARK_CAPTURE(Segment, chicken_improved_60, "chicken-crossing",
                   WithTarget(Improved(), 60, CollapseCost::kErrorIncrease))
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+BENCHMARK_CAPTURE(Segment, chicken_closest_pairs_only_60, "chicken-crossing",
+                  WithTarget(ClosestPairsOnly(), 60, CollapseCost::kErrorIncrease))
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+BENCHMARK_CAPTURE(Segment, chicken_inclusion_only_60, "chicken-crossing",
+                  WithTarget(NeighbourInclusionOnly(), 60, CollapseCost::kErrorIncrease))
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+BENCHMARK_CAPTURE(Segment, dance_inclusion_only_100, "dance",
+                  WithTarget(NeighbourInclusionOnly(), 100, CollapseCost::kErrorIncrease))
     ->Arg(2)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);

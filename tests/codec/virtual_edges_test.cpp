@@ -184,15 +184,18 @@ TEST(VirtualEdgesChickenTest, ClosestPairsFitBetterThanRandomPairsAtFixedCluster
   const Animation* chicken = Chicken();
   ASSERT_NE(chicken, nullptr);
   const auto key = chicken->frame(0);
-  SegmentationOptions options;
-  options.target_clusters = 60;
-  options.neighbour_inclusion = true;
-  options.virtual_edges = VirtualEdgeMode::kRandomPair;
-  const auto random = SegmentAnimation(*chicken, key, options);
-  options.virtual_edges = VirtualEdgeMode::kClosestAveragePair;
-  const auto closest = SegmentAnimation(*chicken, key, options);
-  ASSERT_TRUE(random.ok() && closest.ok());
-  EXPECT_LT(closest->fit_error, random->fit_error);
+  for (bool inclusion : {false, true}) {
+    SegmentationOptions options;
+    options.target_clusters = 60;
+    options.neighbour_inclusion = inclusion;
+    options.virtual_edges = VirtualEdgeMode::kRandomPair;
+    const auto random = SegmentAnimation(*chicken, key, options);
+    options.virtual_edges = VirtualEdgeMode::kClosestAveragePair;
+    const auto closest = SegmentAnimation(*chicken, key, options);
+    ASSERT_TRUE(random.ok() && closest.ok());
+    EXPECT_EQ(closest->cluster_count, 60);
+    EXPECT_LT(closest->fit_error, random->fit_error) << "neighbour inclusion " << inclusion;
+  }
 }
 
 }  // namespace
