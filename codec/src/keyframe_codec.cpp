@@ -8,7 +8,6 @@
 #include <memory>
 #include <new>
 #include <string>
-#include <unordered_map>
 #include <utility>
 
 #include "crc32.h"
@@ -199,7 +198,8 @@ StatusOr<DracoArrays> DracoDecode(std::span<const uint8_t> bytes, int64_t expect
   }
   if (!cloud) return CorruptDataError("key frame: Draco returned no geometry");
   const uint32_t face_count = mesh ? mesh->num_faces() : 0;
-  if (cloud->num_points() != expected_points || face_count != expected_triangles) {
+  if ((expected_points >= 0 && cloud->num_points() != expected_points) ||
+      face_count != expected_triangles) {
     return CorruptDataError("key frame: Draco stream has " + std::to_string(cloud->num_points()) +
                             " points and " + std::to_string(face_count) +
                             " triangles, the chunk header says " + std::to_string(expected_points) +
@@ -314,17 +314,21 @@ Status ReadSymbols(draco::DecoderBuffer& buffer, size_t count, const char* field
   return Status::Ok();
 }
 
-// Inputs: the decoded (tagged) Draco mesh; `original_of_point` its tags; the input triangles.
+// Inputs: the decoded Draco mesh with `tags` = the input vertex of each decoded point (Draco
+// splits non-manifold vertices, so a vertex may have several points); the input triangles.
 // Returns the side information, or an error when the decoded mesh is not a relabelling of the
 // input (then the caller keeps the sequential variant).
-StatusOr<std::vector<uint8_t>> EncodePermutations(const DracoArrays& decoded,
+StatusOr<std::vector<uint8_t>> EncodePermutations(const DracoArrays& decoded, int32_t vertex_count,
                                                   std::span<const Triangle> input) {
   const int64_t n = decoded.point_count;
   const std::vector<int32_t>& orig = decoded.tags;
-  std::vector<uint8_t> seen(n, 0);
+  std::vector<uint8_t> seen(vertex_count, 0);
   for (int32_t o : orig) {
-    if (o < 0 || o >= n || seen[o]) return InternalError("key frame: tags are not a permutation");
+    if (o < 0 || o >= vertex_count) return InternalError("key frame: tag out of range");
     seen[o] = 1;
+  }
+  if (!std::all_of(seen.begin(), seen.end(), [](uint8_t u) { return u != 0; })) {
+    return InternalError("key frame: edgebreaker dropped a vertex");
   }
   const std::vector<int64_t> pred = VertexPredecessors(n, decoded.triangles);
   std::vector<uint32_t> vertex_symbols(n);
@@ -363,6 +367,7 @@ StatusOr<std::vector<uint8_t>> EncodePermutations(const DracoArrays& decoded,
     previous = rank_of_input[t];
   }
   std::vector<uint8_t> out;
+  PutVarint(static_cast<uint64_t>(n), out);
   if (!AppendSymbols(vertex_symbols, out) || !AppendSymbols(rank_symbols, out) ||
       !AppendSymbols(rotation_symbols, out)) {
     return InternalError("key frame: Draco symbol encoding failed");
@@ -372,12 +377,14 @@ StatusOr<std::vector<uint8_t>> EncodePermutations(const DracoArrays& decoded,
 
 // Applies the side information to a decoded (untagged) edgebreaker mesh, giving the input's
 // vertex order and triangle list. Every decoded value is validated.
-Status ApplyPermutations(std::span<const uint8_t> extra, DracoArrays& decoded,
+// `symbols` is the extra block after its point-count varint.
+Status ApplyPermutations(std::span<const uint8_t> symbols, DracoArrays& decoded,
                          DecodedKeyFrame& out) {
   const int64_t n = decoded.point_count;
+  const int64_t vertex_count = out.vertex_count;
   const size_t triangle_count = decoded.triangles.size();
   draco::DecoderBuffer buffer;
-  buffer.Init(reinterpret_cast<const char*>(extra.data()), extra.size(),
+  buffer.Init(reinterpret_cast<const char*>(symbols.data()), symbols.size(),
               draco::kDracoMeshBitstreamVersion);
   std::vector<uint32_t> vertex_symbols, rank_symbols, rotation_symbols;
   FAMC_RETURN_IF_ERROR(ReadSymbols(buffer, n, "vertex permutation", &vertex_symbols));
@@ -386,18 +393,21 @@ Status ApplyPermutations(std::span<const uint8_t> extra, DracoArrays& decoded,
 
   const std::vector<int64_t> pred = VertexPredecessors(n, decoded.triangles);
   std::vector<int32_t> orig(n);
-  std::vector<uint8_t> seen(n, 0);
+  std::vector<uint8_t> seen(vertex_count, 0);
   for (int64_t d = 0; d < n; ++d) {
     const int64_t predicted = pred[d] < 0 ? -1 : orig[pred[d]];
     const int64_t o = predicted + 1 + UnZigZag(vertex_symbols[d]);
-    if (o < 0 || o >= n || seen[o]) {
+    if (o < 0 || o >= vertex_count) {
       return CorruptDataError("key frame: vertex permutation is invalid at decoded vertex " +
                               std::to_string(d));
     }
     seen[o] = 1;
     orig[d] = static_cast<int32_t>(o);
   }
-  out.positions.assign(static_cast<size_t>(n) * 3, 0.0f);
+  if (!std::all_of(seen.begin(), seen.end(), [](uint8_t u) { return u != 0; })) {
+    return CorruptDataError("key frame: vertex permutation does not cover every vertex");
+  }
+  out.positions.assign(static_cast<size_t>(vertex_count) * 3, 0.0f);
   for (int64_t d = 0; d < n; ++d) {
     std::memcpy(&out.positions[static_cast<size_t>(orig[d]) * 3], &decoded.positions[d * 3],
                 sizeof(float) * 3);
@@ -430,20 +440,16 @@ Status ApplyPermutations(std::span<const uint8_t> extra, DracoArrays& decoded,
 // ---------------------------------------------------------------------------------------------
 // Variant selection.
 
-// True when edgebreaker can code the mesh as a pure relabelling: no repeated index inside a
-// triangle, every vertex used, every directed edge used once and every edge by <= 2 triangles.
+// True when edgebreaker is worth trying: no repeated index inside a triangle (Draco drops such
+// triangles) and every vertex used (Draco drops isolated points). Non-manifold edges and flipped
+// orientations are allowed: Draco splits the vertices there, and the vertex map sends each split
+// point back to its input vertex. The encoder still verifies the round trip.
 bool IsEdgebreakerFriendly(int32_t vertex_count, std::span<const Triangle> triangles) {
   if (triangles.empty()) return false;
   std::vector<uint8_t> used(vertex_count, 0);
-  std::unordered_map<uint64_t, int> directed;
-  directed.reserve(triangles.size() * 3);
   for (const Triangle& t : triangles) {
     if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) return false;
-    for (int k = 0; k < 3; ++k) {
-      used[t[k]] = 1;
-      const uint64_t a = static_cast<uint32_t>(t[k]), b = static_cast<uint32_t>(t[(k + 1) % 3]);
-      if (++directed[(a << 32) | b] > 1) return false;
-    }
+    for (int32_t i : t) used[i] = 1;
   }
   return std::all_of(used.begin(), used.end(), [](uint8_t u) { return u != 0; });
 }
@@ -468,21 +474,20 @@ StatusOr<std::vector<uint8_t>> EncodeEdgebreakerChunk(int32_t vertex_count,
   const auto tagged_mesh = BuildDracoMesh(vertex_count, triangles, positions, true);
   FAMC_ASSIGN_OR_RETURN(std::vector<uint8_t> tagged_bytes,
                         DracoEncode(*tagged_mesh, draco::MESH_EDGEBREAKER_ENCODING, options));
-  FAMC_ASSIGN_OR_RETURN(DracoArrays tagged,
-                        DracoDecode(tagged_bytes, vertex_count, triangles.size()));
-  if (tagged.tags.size() != static_cast<size_t>(vertex_count)) {
+  FAMC_ASSIGN_OR_RETURN(DracoArrays tagged, DracoDecode(tagged_bytes, -1, triangles.size()));
+  if (tagged.tags.size() != static_cast<size_t>(tagged.point_count)) {
     return InternalError("key frame: edgebreaker lost the vertex tags");
   }
   const auto mesh = BuildDracoMesh(vertex_count, triangles, positions, false);
   FAMC_ASSIGN_OR_RETURN(std::vector<uint8_t> draco,
                         DracoEncode(*mesh, draco::MESH_EDGEBREAKER_ENCODING, options));
-  FAMC_ASSIGN_OR_RETURN(DracoArrays plain, DracoDecode(draco, vertex_count, triangles.size()));
+  FAMC_ASSIGN_OR_RETURN(DracoArrays plain, DracoDecode(draco, -1, triangles.size()));
   // Draco numbers decoded points differently when extra attributes exist (by first corner
-  // instead of by vertex), so relate the two decodes corner by corner and require a bijection.
+  // instead of by vertex), so relate the two decodes corner by corner and require consistency.
   if (plain.triangles.size() != tagged.triangles.size()) {
     return InternalError("key frame: edgebreaker decodes differ in triangle count");
   }
-  std::vector<int32_t> original_of_plain(vertex_count, -1);
+  std::vector<int32_t> original_of_plain(plain.point_count, -1);
   for (size_t j = 0; j < plain.triangles.size(); ++j) {
     for (int k = 0; k < 3; ++k) {
       const int32_t p = plain.triangles[j][k], q = tagged.triangles[j][k];
@@ -495,7 +500,8 @@ StatusOr<std::vector<uint8_t>> EncodeEdgebreakerChunk(int32_t vertex_count,
     }
   }
   plain.tags = std::move(original_of_plain);
-  FAMC_ASSIGN_OR_RETURN(std::vector<uint8_t> extra, EncodePermutations(plain, triangles));
+  FAMC_ASSIGN_OR_RETURN(std::vector<uint8_t> extra,
+                        EncodePermutations(plain, vertex_count, triangles));
   std::vector<uint8_t> chunk =
       ChunkHeader(KeyFrameVariant::kEdgebreaker, vertex_count, triangles.size());
   PutCheckedBlock(draco, chunk);
@@ -624,8 +630,25 @@ StatusOr<DecodedKeyFrame> DecodeKeyFrameImpl(std::span<const uint8_t> bytes,
     return CorruptDataError("key frame: " + std::to_string(reader.remaining()) +
                             " unexpected bytes after the chunk");
   }
-  FAMC_ASSIGN_OR_RETURN(DracoArrays decoded, DracoDecode(draco, static_cast<int64_t>(vertex_count),
-                                                         static_cast<int64_t>(triangle_count)));
+  // Edgebreaker may split non-manifold vertices: the permutation block says how many points the
+  // Draco stream holds (at least one per vertex, at most one per triangle corner).
+  int64_t point_count = static_cast<int64_t>(vertex_count);
+  std::span<const uint8_t> symbols;
+  if (variant == static_cast<uint8_t>(KeyFrameVariant::kEdgebreaker)) {
+    ByteReader extra_reader(extra);
+    uint64_t points = 0;
+    FAMC_RETURN_IF_ERROR(extra_reader.ReadVarint("point_count", &points));
+    if (points < vertex_count || points > 3 * triangle_count ||
+        points > static_cast<uint64_t>(limits.max_vertices)) {
+      return CorruptDataError("key frame: point_count " + std::to_string(points) +
+                              " is inconsistent with " + std::to_string(vertex_count) +
+                              " vertices and " + std::to_string(triangle_count) + " triangles");
+    }
+    point_count = static_cast<int64_t>(points);
+    symbols = extra.subspan(extra.size() - extra_reader.remaining());
+  }
+  FAMC_ASSIGN_OR_RETURN(DracoArrays decoded,
+                        DracoDecode(draco, point_count, static_cast<int64_t>(triangle_count)));
   for (float x : decoded.positions) {
     if (!std::isfinite(x)) return CorruptDataError("key frame: a decoded position is not finite");
   }
@@ -634,7 +657,7 @@ StatusOr<DecodedKeyFrame> DecodeKeyFrameImpl(std::span<const uint8_t> bytes,
     out.positions = std::move(decoded.positions);
     return out;
   }
-  FAMC_RETURN_IF_ERROR(ApplyPermutations(extra, decoded, out));
+  FAMC_RETURN_IF_ERROR(ApplyPermutations(symbols, decoded, out));
   return out;
 }
 

@@ -13,6 +13,7 @@
 #include <sstream>
 #include <string>
 
+#include "famc/io.h"
 #include "test_data.h"
 
 namespace famc {
@@ -237,6 +238,21 @@ TEST(KeyFrameCodec, InconsistentOrientationSurvives) {
   ExpectExactRoundTrip(m);
 }
 
+TEST(KeyFrameCodec, EdgebreakerHandlesSplitVerticesExactly) {
+  // Flipped triangles and a fin make Draco split vertices (more decoded points than vertices);
+  // the vertex map must send every split point back to its input vertex.
+  TestMesh m = GridMesh(30, 30, 4);
+  std::swap(m.triangles[10][1], m.triangles[10][2]);
+  std::swap(m.triangles[500][0], m.triangles[500][1]);
+  m.vertex_count += 1;
+  m.positions.insert(m.positions.end(), {0.5f, 0.5f, 1.f});
+  m.triangles.push_back({m.triangles[20][0], m.triangles[20][1], m.vertex_count - 1});
+  const KeyFrameEncoding encoded = EncodeOrDie(m);
+  EXPECT_GT(encoded.sizes.edgebreaker_total_bytes, 0);
+  EXPECT_EQ(encoded.variant, KeyFrameVariant::kEdgebreaker);
+  ExpectExactRoundTrip(m);
+}
+
 TEST(KeyFrameCodec, AllPositionsEqualRoundTrips) {
   TestMesh m = GridMesh(4, 4);
   for (size_t i = 0; i < m.positions.size(); ++i) m.positions[i] = (i % 3 == 0) ? 2.f : -1.f;
@@ -323,6 +339,8 @@ TEST_P(KeyFrameCorruption, FlippedBytesGiveErrorOrValidMesh) {
   KeyFrameOptions options;
   options.try_edgebreaker = GetParam();
   const KeyFrameEncoding encoded = EncodeOrDie(GridMesh(8, 6, 2), options);
+  ASSERT_EQ(encoded.variant,
+            GetParam() ? KeyFrameVariant::kEdgebreaker : KeyFrameVariant::kSequential);
   std::mt19937 rng(1234);
   for (int trial = 0; trial < 300; ++trial) {
     std::vector<uint8_t> bytes = encoded.bytes;
@@ -419,12 +437,19 @@ TEST(KeyFrameCodec, UnknownVariantIsUnsupported) {
 
 // The real key frames: exact connectivity and order, bounded error; prints the byte counts of
 // both variants (the figures in the report).
+void PrintSizes(const std::string& name, const TestMesh& m, const KeyFrameEncoding& encoded);
+
 void CheckSharedKeyFrame(const std::filesystem::path& folder, const std::string& name) {
   const TestMesh m = ReadObjFrame(folder / "1.obj");
   ASSERT_GT(m.vertex_count, 0) << folder;
   ASSERT_FALSE(m.triangles.empty()) << folder;
   const KeyFrameEncoding encoded = EncodeOrDie(m);
   ExpectExactRoundTrip(m);
+  PrintSizes(name, m, encoded);
+  EXPECT_GT(encoded.sizes.edgebreaker_total_bytes, 0) << "edgebreaker was not exact on " << name;
+}
+
+void PrintSizes(const std::string& name, const TestMesh& m, const KeyFrameEncoding& encoded) {
   std::printf(
       "[ keyframe ] %s V=%d T=%zu bits=14 level=7: sequential %lld B, edgebreaker %lld B"
       " (draco %lld + permutations %lld when chosen), chosen %s %lld B\n",
@@ -435,7 +460,22 @@ void CheckSharedKeyFrame(const std::filesystem::path& folder, const std::string&
       static_cast<long long>(encoded.sizes.permutation_bytes),
       encoded.variant == KeyFrameVariant::kEdgebreaker ? "edgebreaker" : "sequential",
       static_cast<long long>(encoded.sizes.total_bytes));
-  EXPECT_GT(encoded.sizes.edgebreaker_total_bytes, 0) << "edgebreaker was not exact on " << name;
+}
+
+TEST(KeyFrameShared, SampleKeyFrameRoundTrips) {
+  if (!std::filesystem::exists(testing::SampleInput())) {
+    GTEST_SKIP() << testing::SampleInput() << " is missing (build the famc_sample target)";
+  }
+  auto animation = ReadAnimation(testing::SampleInput());
+  ASSERT_TRUE(animation.ok()) << animation.status().ToString();
+  TestMesh m;
+  m.vertex_count = animation->vertex_count;
+  m.triangles = animation->triangles;
+  const auto frame = animation->frame(0);
+  m.positions.assign(frame.begin(), frame.end());
+  const KeyFrameEncoding encoded = EncodeOrDie(m);
+  ExpectExactRoundTrip(m);
+  PrintSizes("sample", m, encoded);
 }
 
 TEST(KeyFrameShared, CowKeyFrameRoundTrips) {
