@@ -60,6 +60,7 @@ class Segmenter {
     version_.assign(vertex_count_, 0);
     for (int32_t v = 0; v < vertex_count_; ++v) {
       stats_[v] = VertexStats(table_, v, /*with_b=*/kStoredStatsMinVertices <= 1);
+      vertex_s_.push_back(stats_[v].s);
       members_[v] = {v};
     }
     const double diagonal = table_.key_frame_diagonal() > 0 ? table_.key_frame_diagonal() : 1.0;
@@ -150,12 +151,15 @@ class Segmenter {
   double VertexSetError(std::span<const int32_t> vertices) const {
     thread_local std::vector<double> b;
     b.assign(static_cast<size_t>(frames_) * 12, 0.0);
-    ClusterStats stats;
+    Eigen::Matrix4d m = Eigen::Matrix4d::Zero();
+    double s = 0;
     for (int32_t v : vertices) {
-      stats.AddMoments(VertexStats(table_, v, /*with_b=*/false));
+      const Eigen::Vector4d x = table_.x(v);
+      m.noalias() += x * x.transpose();
+      s += vertex_s_[v];
       AccumulateVertexB(table_, v, b);
     }
-    return FitErrorFromMoments(stats.m, stats.s, GramOfB(b, frames_));
+    return FitErrorFromMoments(m, s, GramOfB(b, frames_));
   }
 
   // a ∪ b plus whole vertex rings around it until it has min_fit_vertices vertices (3.2).
@@ -267,6 +271,7 @@ class Segmenter {
   std::vector<ClusterStats> stats_;
   std::vector<std::vector<int32_t>> members_;
   std::vector<double> error_;
+  std::vector<double> vertex_s_;  // S of each single vertex (for 3.2's virtual clusters)
   std::vector<uint32_t> version_;
   std::vector<HeapEntry> heap_;
   double threshold_scale_ = 0;  // (threshold * D)² * F: cost limit per vertex of the union

@@ -167,6 +167,35 @@ TEST(SegmentationTest, FitErrorEqualsSumOfDirectLeastSquaresErrors) {
   }
 }
 
+TEST(SegmentationTest, FitErrorMatchesDirectFitOnAFlatMesh) {
+  // z = 0 in the key frame: every cluster's M is rank-deficient (the pseudo-inverse path).
+  Animation a = BumpyGrid(14, 9, 7);
+  for (int32_t f = 0; f < a.frame_count; ++f)
+    for (int32_t v = 0; v < a.vertex_count; ++v) a.position(f, v)[2] = 0;
+  Wave(&a);
+  const std::vector<float> key = KeyFrame(a);
+  SegmentationOptions options;
+  options.target_clusters = 8;
+  const Segmentation s = Segment(a, options);
+  double direct = 0;
+  for (const auto& members : ClusterMembers(s)) direct += AffineFitError(a, key, members);
+  ASSERT_GT(direct, 0);
+  EXPECT_NEAR(s.fit_error, direct, 1e-6 * direct);
+}
+
+TEST(SegmentationTest, FarFromTheOriginGivesTheSameSegmentation) {
+  Animation a = BumpyGrid(16, 8, 8);
+  Wave(&a);
+  SegmentationOptions options;
+  options.target_clusters = 10;
+  options.neighbour_inclusion = true;
+  const Segmentation near = Segment(a, options);
+  for (float& x : a.positions) x += 500.0f;
+  const Segmentation far = Segment(a, options);
+  // Float rounding of the shifted input changes E slightly; centring keeps it from cancelling.
+  EXPECT_NEAR(far.fit_error, near.fit_error, 1e-3 * near.fit_error);
+}
+
 TEST(SegmentationTest, SameResultForOneTwoAndFourThreadsAndRepeatedRuns) {
   Animation a = BumpyGrid(40, 12, 10);
   Wave(&a);
