@@ -1,0 +1,61 @@
+// Shared pieces of the `famc` subcommands: reading inputs, a terminal progress bar, encoder
+// options on the command line, and JSON helpers.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "famc/animation.h"
+#include "famc/decoder.h"
+#include "famc/encoder.h"
+#include "famc/options.h"
+#include "famc/progress.h"
+#include "famc/rd_sweep.h"
+#include "famc/status.h"
+
+namespace famc::cli {
+
+// Prints "famc: <message>" on stderr and returns exit code 1.
+int Fail(const Status& status);
+
+// A progress bar on stderr when stderr is a terminal (and not --quiet); silent otherwise.
+class ProgressBar {
+ public:
+  explicit ProgressBar(bool enabled);
+  ~ProgressBar();
+  ProgressContext context();
+  void Finish();
+
+ private:
+  bool enabled_;
+  int last_permille_ = -1;
+  bool drawn_ = false;
+};
+
+// Reads an animation input (folder, mesh, .wrl, .pc2/.mdd with optional mesh).
+StatusOr<Animation> ReadInput(const std::string& path, const std::string& mesh, bool show_progress);
+
+// Encoder options on the command line: --qt --qw --qr --threshold --clusters --segment
+// --mode --improvements --residual-mode --dct-block --key-bits --basis --cross-scale --seed
+// --threads. Call Resolve() after parsing.
+struct EncoderFlags {
+  EncoderOptions options;
+  std::string mode = "improved";
+  std::string improvements;
+  std::string residual_mode = "dct";
+  std::string basis = "centroid";
+  std::string cross_scale = "radius";
+
+  void Add(CLI::App* app);
+  Status Resolve();
+};
+
+nlohmann::json StatsJson(const EncodeStats& stats);
+nlohmann::json ChunkBytesJson(const ChunkBytes& bytes);
+nlohmann::json OptionsJson(const EncoderOptions& options);
+nlohmann::json RdPointJson(const RdPoint& point);
+std::string StreamInfoText(const StreamInfo& info);
+nlohmann::json StreamInfoJson(const StreamInfo& info);
+
+}  // namespace famc::cli
