@@ -252,11 +252,46 @@ StatusOr<DracoArrays> DracoDecode(std::span<const uint8_t> bytes, int64_t expect
 // Vertices: for each decoded point d (in Draco's order), its original index o(d), predicted from
 // the original index of its latest already-visited neighbour (the largest decoded neighbour
 // index < d, else d - 1): edgebreaker visits neighbours in sequence and input orders are mostly
-// spatially coherent, so the zigzag residual o(d) - pred - 1 is small. Triangles: the decoder
-// sorts the decoded triangles by their canonical form (original indices, rotated so the smallest
-// comes first); for each input triangle in order we send the zigzag delta of its rank in that
-// sort (input files list triangles roughly by vertex index, so ranks mostly increase by 1), and
-// its rotation 0..2 relative to the canonical form. All three streams use Draco's symbol coder.
+// spatially coherent, so the zigzag residual o(d) - pred - 1 is small. Triangles: for each input
+// triangle in order, its first corner a as a zigzag delta from the previous triangle's first
+// corner (input files list triangles roughly by vertex index), then which of the not yet used
+// decoded triangles around a it is (a small index: the valence bounds it). The first corner also
+// fixes the rotation, since Draco keeps orientation. All streams use Draco's symbol coder.
+
+// Decoders refuse (and the encoder avoids) vertices with more incident triangles, which bounds
+// the work of the triangle-order scan.
+constexpr int64_t kMaxIncidentTriangles = 1024;
+
+// Triangles around each vertex (CSR: ids of triangles[j] touching v are
+// list[offset[v]..offset[v+1]), ascending j). Empty when some vertex exceeds the bound.
+struct IncidentTriangles {
+  std::vector<int64_t> offset;
+  std::vector<int32_t> list;
+};
+
+bool BuildIncidentTriangles(int64_t vertex_count, std::span<const Triangle> triangles,
+                            IncidentTriangles* out) {
+  out->offset.assign(vertex_count + 1, 0);
+  for (const Triangle& t : triangles) {
+    for (int32_t v : t) ++out->offset[v + 1];
+  }
+  for (int64_t v = 0; v < vertex_count; ++v) {
+    if (out->offset[v + 1] > kMaxIncidentTriangles) return false;
+    out->offset[v + 1] += out->offset[v];
+  }
+  out->list.resize(out->offset[vertex_count]);
+  std::vector<int64_t> fill(out->offset.begin(), out->offset.end() - 1);
+  for (size_t j = 0; j < triangles.size(); ++j) {
+    for (int32_t v : triangles[j]) out->list[fill[v]++] = static_cast<int32_t>(j);
+  }
+  return true;
+}
+
+// `t` rotated so that it starts with vertex a (precondition: a is a corner of t).
+Triangle StartingAt(const Triangle& t, int32_t a) {
+  const int r = t[0] == a ? 0 : (t[1] == a ? 1 : 2);
+  return {t[r], t[(r + 1) % 3], t[(r + 2) % 3]};
+}
 
 Triangle Canonical(const Triangle& t, int* rotation) {
   int r = 0;
@@ -342,34 +377,52 @@ StatusOr<std::vector<uint8_t>> EncodePermutations(const DracoArrays& decoded, in
     canonical[j] = Canonical({orig[t[0]], orig[t[1]], orig[t[2]]}, nullptr);
   }
   const std::vector<int32_t> order = CanonicalTriangleOrder(canonical);
-  // Ranks of each canonical form, ascending (equal forms are handed out in input order).
-  std::vector<int64_t> rank_of_input(input.size(), -1);
-  std::vector<uint32_t> rotation_symbols(input.size());
+  // Match input triangles to decoded ones through the canonical forms (equal forms are handed
+  // out in input order).
+  std::vector<int32_t> decoded_of_input(input.size(), -1);
   {
     std::vector<std::pair<Triangle, int32_t>> sorted_input(input.size());
     for (size_t t = 0; t < input.size(); ++t) {
-      int r = 0;
-      sorted_input[t] = {Canonical(input[t], &r), static_cast<int32_t>(t)};
-      rotation_symbols[t] = static_cast<uint32_t>(r);
+      sorted_input[t] = {Canonical(input[t], nullptr), static_cast<int32_t>(t)};
     }
     std::sort(sorted_input.begin(), sorted_input.end());
     for (size_t k = 0; k < order.size(); ++k) {
       if (canonical[order[k]] != sorted_input[k].first) {
         return InternalError("key frame: edgebreaker changed the triangle set");
       }
-      rank_of_input[sorted_input[k].second] = static_cast<int64_t>(k);
+      decoded_of_input[sorted_input[k].second] = order[k];
     }
   }
-  std::vector<uint32_t> rank_symbols(input.size());
-  int64_t previous = -1;
+  std::vector<Triangle> mapped(decoded.triangles.size());
+  for (size_t j = 0; j < mapped.size(); ++j) {
+    const Triangle& t = decoded.triangles[j];
+    mapped[j] = {orig[t[0]], orig[t[1]], orig[t[2]]};
+  }
+  IncidentTriangles incident;
+  if (!BuildIncidentTriangles(vertex_count, mapped, &incident)) {
+    return InternalError("key frame: a vertex has too many triangles for the edgebreaker variant");
+  }
+  std::vector<uint32_t> corner_symbols(input.size()), local_symbols(input.size());
+  std::vector<uint8_t> used(mapped.size(), 0);
+  int64_t previous_corner = 0;
   for (size_t t = 0; t < input.size(); ++t) {
-    rank_symbols[t] = ZigZag(rank_of_input[t] - previous - 1);
-    previous = rank_of_input[t];
+    const int32_t a = input[t][0], j = decoded_of_input[t];
+    corner_symbols[t] = ZigZag(a - previous_corner);
+    previous_corner = a;
+    uint32_t local = 0;
+    int64_t i = incident.offset[a];
+    for (; i < incident.offset[a + 1] && incident.list[i] != j; ++i)
+      local += used[incident.list[i]] ? 0 : 1;
+    if (i == incident.offset[a + 1] || StartingAt(mapped[j], a) != input[t]) {
+      return InternalError("key frame: edgebreaker changed a triangle's orientation");
+    }
+    local_symbols[t] = local;
+    used[j] = 1;
   }
   std::vector<uint8_t> out;
   PutVarint(static_cast<uint64_t>(n), out);
-  if (!AppendSymbols(vertex_symbols, out) || !AppendSymbols(rank_symbols, out) ||
-      !AppendSymbols(rotation_symbols, out)) {
+  if (!AppendSymbols(vertex_symbols, out) || !AppendSymbols(corner_symbols, out) ||
+      !AppendSymbols(local_symbols, out)) {
     return InternalError("key frame: Draco symbol encoding failed");
   }
   return out;
@@ -386,10 +439,10 @@ Status ApplyPermutations(std::span<const uint8_t> symbols, DracoArrays& decoded,
   draco::DecoderBuffer buffer;
   buffer.Init(reinterpret_cast<const char*>(symbols.data()), symbols.size(),
               draco::kDracoMeshBitstreamVersion);
-  std::vector<uint32_t> vertex_symbols, rank_symbols, rotation_symbols;
+  std::vector<uint32_t> vertex_symbols, corner_symbols, local_symbols;
   FAMC_RETURN_IF_ERROR(ReadSymbols(buffer, n, "vertex permutation", &vertex_symbols));
-  FAMC_RETURN_IF_ERROR(ReadSymbols(buffer, triangle_count, "triangle order", &rank_symbols));
-  FAMC_RETURN_IF_ERROR(ReadSymbols(buffer, triangle_count, "triangle rotation", &rotation_symbols));
+  FAMC_RETURN_IF_ERROR(ReadSymbols(buffer, triangle_count, "first corner", &corner_symbols));
+  FAMC_RETURN_IF_ERROR(ReadSymbols(buffer, triangle_count, "triangle order", &local_symbols));
 
   const std::vector<int64_t> pred = VertexPredecessors(n, decoded.triangles);
   std::vector<int32_t> orig(n);
@@ -412,27 +465,41 @@ Status ApplyPermutations(std::span<const uint8_t> symbols, DracoArrays& decoded,
     std::memcpy(&out.positions[static_cast<size_t>(orig[d]) * 3], &decoded.positions[d * 3],
                 sizeof(float) * 3);
   }
-  std::vector<Triangle> canonical(triangle_count);
+  std::vector<Triangle> mapped(triangle_count);
   for (size_t j = 0; j < triangle_count; ++j) {
     const Triangle& t = decoded.triangles[j];
-    canonical[j] = Canonical({orig[t[0]], orig[t[1]], orig[t[2]]}, nullptr);
+    mapped[j] = {orig[t[0]], orig[t[1]], orig[t[2]]};
   }
-  const std::vector<int32_t> order = CanonicalTriangleOrder(canonical);
+  IncidentTriangles incident;
+  if (!BuildIncidentTriangles(vertex_count, mapped, &incident)) {
+    return CorruptDataError("key frame: a vertex has more than " +
+                            std::to_string(kMaxIncidentTriangles) + " triangles");
+  }
   std::vector<uint8_t> used(triangle_count, 0);
   out.triangles.resize(triangle_count);
-  int64_t previous = -1;
+  int64_t previous_corner = 0;
   for (size_t t = 0; t < triangle_count; ++t) {
-    const int64_t rank = previous + 1 + UnZigZag(rank_symbols[t]);
-    const uint32_t r = rotation_symbols[t];
-    if (rank < 0 || rank >= static_cast<int64_t>(triangle_count) || used[rank] || r > 2) {
+    const int64_t a = previous_corner + UnZigZag(corner_symbols[t]);
+    if (a < 0 || a >= vertex_count) {
+      return CorruptDataError("key frame: first corner out of range at triangle " +
+                              std::to_string(t));
+    }
+    previous_corner = a;
+    int64_t j = -1;
+    uint32_t local = local_symbols[t];
+    for (int64_t i = incident.offset[a]; i < incident.offset[a + 1]; ++i) {
+      if (used[incident.list[i]]) continue;
+      if (local-- == 0) {
+        j = incident.list[i];
+        break;
+      }
+    }
+    if (j < 0) {
       return CorruptDataError("key frame: triangle order is invalid at triangle " +
                               std::to_string(t));
     }
-    used[rank] = 1;
-    previous = rank;
-    const Triangle& c = canonical[order[rank]];
-    // The input triangle is the canonical one rotated back by r: input[r] = c[0].
-    for (int k = 0; k < 3; ++k) out.triangles[t][(k + r) % 3] = c[k];
+    used[j] = 1;
+    out.triangles[t] = StartingAt(mapped[j], static_cast<int32_t>(a));
   }
   return Status::Ok();
 }
