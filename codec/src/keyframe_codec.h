@@ -4,17 +4,20 @@
 // order, same corner order); only the positions are quantised. Two exact variants are tried and
 // the smaller one is kept (a tag byte in the chunk says which):
 //   - kSequential: Draco's sequential mesh coding, which keeps vertex and triangle order itself;
-//   - kEdgebreaker: Draco's edgebreaker (smaller connectivity, but it renumbers vertices and
-//     reorders triangles), followed by the vertex permutation, the triangle permutation and the
-//     corner rotation of each triangle, entropy coded.
-// Edgebreaker is only tried on clean meshes (triangles, no repeated index in a triangle, every
-// vertex used, every edge shared by at most two consistently oriented triangles) and only kept
-// when a full decode reproduces the input exactly. A mesh without triangles uses kSequential with
-// a Draco point cloud (sequential order); an empty mesh has no Draco block.
+//   - kEdgebreaker: Draco's edgebreaker (smaller connectivity, but it renumbers vertices, splits
+//     non-manifold ones and reorders triangles), followed by the map from decoded points to input
+//     vertices and the input triangle order (first corner + index among incident triangles),
+//     entropy coded with Draco's symbol coder.
+// Edgebreaker is only tried when there are triangles, none repeats an index and every vertex is
+// used, and it is only kept when a full decode reproduces the input exactly. A mesh without
+// triangles uses kSequential with a Draco point cloud (sequential order); an empty mesh has no
+// Draco block.
 //
 // Chunk layout (all integers little-endian varints unless noted):
 //   u8 variant, varint V, varint T, varint draco_size, u32 crc32(draco bytes), draco bytes,
-//   [kEdgebreaker only: varint extra_size, u32 crc32(extra bytes), extra bytes (permutations)].
+//   [kEdgebreaker only: varint extra_size, u32 crc32(extra bytes), extra bytes: varint
+//    point_count (Draco's points, >= V), then the vertex-map, first-corner and triangle-order
+//    symbol streams]. A chunk of an empty mesh (V = 0) has no Draco block.
 //
 // Thread safety: all functions are reentrant (no shared state).
 #pragma once
