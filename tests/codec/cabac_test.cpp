@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <vector>
 
@@ -52,6 +53,8 @@ TEST(CabacTest, StationarySourceWithinOnePercentOfEntropy) {
     for (int b : bits) encoder.Encode(b, model);
     const std::vector<uint8_t> bytes = encoder.Finish();
     const double bound = kBins * Entropy(p);
+    std::printf("p = %.2f: %zu bytes, %.4f x the entropy bound\n", p, bytes.size(),
+                bytes.size() * 8.0 / bound);
     EXPECT_LT(bytes.size() * 8.0, 1.01 * bound) << "p = " << p;
     // Well below the bound would mean a broken measurement (the source is i.i.d.).
     EXPECT_GT(bytes.size() * 8.0, 0.995 * bound) << "p = " << p;
