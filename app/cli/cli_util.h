@@ -51,6 +51,11 @@ struct EncoderFlags {
   Status Resolve();
 };
 
+// True when `path` is a file starting with the .famc magic (or named *.famc).
+bool IsFamcStream(const std::string& path);
+// `famc info` on a .famc file: header and bytes per chunk. Returns the exit code.
+int RunInfoOnStream(const std::string& path, bool json);
+
 nlohmann::json StatsJson(const EncodeStats& stats);
 nlohmann::json ChunkBytesJson(const ChunkBytes& bytes);
 nlohmann::json OptionsJson(const EncoderOptions& options);

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "cli_util.h"
 #include "command.h"
 #include "famc/animation.h"
 #include "famc/io.h"
@@ -89,11 +90,11 @@ namespace {
 
 int RunInfo(const InfoArgs& args) {
   const std::filesystem::path input(args.input);
-  // Dispatch point for .famc bitstreams (summary of the encoded stream): added by the lead.
+  if (IsFamcStream(input)) return RunInfoOnStream(input, args.json);
   return RunInfoOnAnimation(input, args.mesh, args.json);
 }
 
-const Registrar kInfo("info", "Describe an animation: frames, vertices, triangles, components",
+const Registrar kInfo("info", "Describe an animation (frames, vertices, triangles, components) or a .famc stream",
                       [](CLI::App* sub) -> std::function<int()> {
                         auto args = std::make_shared<InfoArgs>();
                         sub->add_option("input", args->input,

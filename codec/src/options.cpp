@@ -88,7 +88,7 @@ Status EncoderOptions::Validate() const {
   FAMC_RETURN_IF_ERROR(range("qt", qt, 1, 24));
   FAMC_RETURN_IF_ERROR(range("qw", qw, 1, 20));
   FAMC_RETURN_IF_ERROR(range("qr", qr, 0, 24));
-  FAMC_RETURN_IF_ERROR(range("key_position_bits", key_position_bits, 4, 30));
+  FAMC_RETURN_IF_ERROR(range("key_position_bits", key_position_bits, 4, 24));
   FAMC_RETURN_IF_ERROR(range("threshold", threshold, 0, 1e6));
   FAMC_RETURN_IF_ERROR(range("target_clusters", target_clusters, 0, 1e9));
   FAMC_RETURN_IF_ERROR(range("segment_frames", segment_frames, 0, 1e9));

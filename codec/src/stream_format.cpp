@@ -88,7 +88,7 @@ StatusOr<StreamHeader> ParseHeader(std::span<const uint8_t> bytes, const Decoder
   if (!std::isfinite(h.bbox_diagonal) || !(h.bbox_diagonal > 0))
     return CorruptDataError("header: bounding-box diagonal is not a positive number");
   if (h.qt < 1 || h.qt > 24 || h.qw < 1 || h.qw > 20 || h.qr > 24 || h.key_position_bits < 4 ||
-      h.key_position_bits > 30)
+      h.key_position_bits > 24)
     return CorruptDataError("header: quantisation bits out of range (qt " + std::to_string(h.qt) +
                             ", qw " + std::to_string(h.qw) + ", qr " + std::to_string(h.qr) + ")");
   if (mode > 1) return UnsupportedError("header: unknown residual mode " + std::to_string(mode));

@@ -54,7 +54,7 @@ const char* ResidualModeName(ResidualMode mode);
 
 struct EncoderOptions {
   // Quantisation bit counts (see the units above). Valid ranges: qt 1..24, qw 1..20, qr 0..24,
-  // key_position_bits 4..30.
+  // key_position_bits 4..24 (floats carry 24 significant bits).
   int qt = 12;
   int qw = 8;
   int qr = 8;
