@@ -1,9 +1,5 @@
 #include "famc/widgets/animation_view.h"
 
-#include <algorithm>
-#include <cmath>
-#include <cstring>
-#include <limits>
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
@@ -19,6 +15,10 @@
 #include <vtkRenderer.h>
 #include <vtkScalarBarActor.h>
 #include <vtkTextProperty.h>
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
 
 namespace famc::widgets {
 namespace {
@@ -166,9 +166,8 @@ Status AnimationView::setPointScalars(std::span<const float> values, double min_
                                       double max_value, const QString& title) {
   if (animation_ == nullptr) return InvalidArgumentError("no animation shown; cannot set scalars");
   if (values.size() != static_cast<size_t>(animation_->vertex_count)) {
-    return InvalidArgumentError("scalars hold " + std::to_string(values.size()) +
-                                " values for " + std::to_string(animation_->vertex_count) +
-                                " vertices");
+    return InvalidArgumentError("scalars hold " + std::to_string(values.size()) + " values for " +
+                                std::to_string(animation_->vertex_count) + " vertices");
   }
   if (!std::isfinite(min_value) || !std::isfinite(max_value) || !(min_value < max_value)) {
     return InvalidArgumentError("scalar range [" + std::to_string(min_value) + ", " +

@@ -105,11 +105,11 @@ InspectorWindow::~InspectorWindow() {
 
 void InspectorWindow::CreateActions() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
-  QAction* open_file = file->addAction(tr("&Open File..."), this,
-                                       &InspectorWindow::showOpenFileDialog);
+  QAction* open_file =
+      file->addAction(tr("&Open File..."), this, &InspectorWindow::showOpenFileDialog);
   open_file->setShortcut(QKeySequence::Open);
-  QAction* open_folder = file->addAction(tr("Open &Folder..."), this,
-                                         &InspectorWindow::showOpenFolderDialog);
+  QAction* open_folder =
+      file->addAction(tr("Open &Folder..."), this, &InspectorWindow::showOpenFolderDialog);
   open_folder->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
   file->addSeparator();
   QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
@@ -159,8 +159,7 @@ Status InspectorWindow::setDecoded(std::shared_ptr<const Animation> animation) {
   const auto& original = original_view_->animation();
   if (original == nullptr) return InvalidArgumentError("no original animation is shown");
   if (animation->vertex_count != original->vertex_count) {
-    return InvalidArgumentError("decoded animation has " +
-                                std::to_string(animation->vertex_count) +
+    return InvalidArgumentError("decoded animation has " + std::to_string(animation->vertex_count) +
                                 " vertices, the original " +
                                 std::to_string(original->vertex_count));
   }
@@ -185,7 +184,8 @@ bool InspectorWindow::openPath(const QString& path) {
   // Called on the worker thread: hop to the GUI thread (the window outlives the load).
   progress.progress = [bar](double fraction, std::string_view) {
     QMetaObject::invokeMethod(
-        bar, [bar, fraction] {
+        bar,
+        [bar, fraction] {
           if (bar) bar->setValue(static_cast<int>(fraction * 100));
         },
         Qt::QueuedConnection);
@@ -285,7 +285,8 @@ void InspectorWindow::SaveSettings() const {
 void InspectorWindow::RestoreSettings() {
   QSettings settings;
   if (settings.contains(kGeometryKey)) restoreGeometry(settings.value(kGeometryKey).toByteArray());
-  if (settings.contains(kSplitterKey)) splitter_->restoreState(settings.value(kSplitterKey).toByteArray());
+  if (settings.contains(kSplitterKey))
+    splitter_->restoreState(settings.value(kSplitterKey).toByteArray());
 }
 
 }  // namespace famc::widgets

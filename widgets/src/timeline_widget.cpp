@@ -19,7 +19,8 @@ TimelineWidget::TimelineWidget(QWidget* parent) : QWidget(parent) {
   slider_->setFocusPolicy(Qt::NoFocus);
   slider_->setMinimum(0);
   frame_label_ = new QLabel(this);
-  frame_label_->setMinimumWidth(frame_label_->fontMetrics().horizontalAdvance("Frame 00000 / 00000"));
+  frame_label_->setMinimumWidth(
+      frame_label_->fontMetrics().horizontalAdvance("Frame 00000 / 00000"));
 
   auto* layout = new QHBoxLayout(this);
   layout->setContentsMargins(6, 2, 6, 2);
@@ -86,12 +87,11 @@ void TimelineWidget::UpdateControls() {
   }
   slider_->setEnabled(frame_count_ > 1);
   play_button_->setEnabled(frame_count_ > 1);
-  play_button_->setIcon(style()->standardIcon(isPlaying() ? QStyle::SP_MediaPause
-                                                          : QStyle::SP_MediaPlay));
+  play_button_->setIcon(
+      style()->standardIcon(isPlaying() ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
   play_button_->setText(isPlaying() ? tr("Pause") : tr("Play"));
-  frame_label_->setText(frame_count_ == 0
-                            ? tr("No frames")
-                            : tr("Frame %1 / %2").arg(frame_ + 1).arg(frame_count_));
+  frame_label_->setText(frame_count_ == 0 ? tr("No frames")
+                                          : tr("Frame %1 / %2").arg(frame_ + 1).arg(frame_count_));
 }
 
 }  // namespace famc::widgets

@@ -1,10 +1,5 @@
 #include "famc/widgets/vtk_view_widget.h"
 
-#include <QKeyEvent>
-#include <QMouseEvent>
-#include <QOpenGLContext>
-#include <QOpenGLExtraFunctions>
-#include <QWheelEvent>
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkCommand.h>
@@ -14,6 +9,11 @@
 #include <vtkOpenGLFramebufferObject.h>
 #include <vtkOpenGLState.h>
 #include <vtkRenderer.h>
+#include <QKeyEvent>
+#include <QMouseEvent>
+#include <QOpenGLContext>
+#include <QOpenGLExtraFunctions>
+#include <QWheelEvent>
 
 #include "key_translation.h"
 
@@ -97,7 +97,10 @@ void VtkViewWidget::OnInteractorRender(vtkObject*, unsigned long, void*) {
 void VtkViewWidget::OnRenderWindowEvent(vtkObject*, unsigned long event_id, void* call_data) {
   switch (event_id) {
     case vtkCommand::WindowMakeCurrentEvent:
-      if (context() != nullptr) makeCurrent();
+      // VTK asks for this many times per render. QOpenGLWidget::makeCurrent() also binds the
+      // widget's framebuffer behind VTK's state cache, which would make VTK attach its own
+      // textures to it; so only switch when another context is current.
+      if (context() != nullptr && QOpenGLContext::currentContext() != context()) makeCurrent();
       break;
     case vtkCommand::WindowIsCurrentEvent: {
       QOpenGLContext* current = QOpenGLContext::currentContext();
@@ -116,8 +119,10 @@ void VtkViewWidget::OnRenderWindowEvent(vtkObject*, unsigned long event_id, void
 void VtkViewWidget::initializeGL() {
   // A new context (first show, or re-parenting into another window): VTK's objects from an
   // earlier context are gone with it.
-  connect(context(), &QOpenGLContext::aboutToBeDestroyed, this,
-          &VtkViewWidget::ReleaseVtkGraphics, Qt::UniqueConnection);
+  connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &VtkViewWidget::ReleaseVtkGraphics,
+          Qt::UniqueConnection);
+  render_window_->GetState()->Reset();
+  render_window_->GetState()->vtkglDepthFunc(GL_LEQUAL);
   render_window_->SetReadyForRendering(true);
   render_window_->OpenGLInitContext();
   render_window_->SetReadyForRendering(false);
@@ -143,11 +148,19 @@ void VtkViewWidget::paintGL() {
   if (size[0] != device_width || size[1] != device_height) {
     interactor_->UpdateSize(device_width, device_height);
   }
+  // Qt changed GL state behind VTK's state cache: re-read it; Pop() gives Qt its state back.
+  vtkOpenGLState* state = render_window_->GetState();
+  state->Reset();
+  state->Push();
+  state->vtkglDepthFunc(GL_LEQUAL);  // Qt leaves GL_LESS
   render_window_->SetReadyForRendering(true);
   render_window_->Render();
   render_window_->SetReadyForRendering(false);
   ++render_count_;
+  // A render may have made another context current (e.g. a progress update).
+  if (QOpenGLContext::currentContext() != context()) makeCurrent();
   BlitToWidgetFramebuffer();
+  state->Pop();
   in_paint_ = false;
 }
 
@@ -192,6 +205,8 @@ void VtkViewWidget::ReleaseVtkGraphics() {
   gl_initialized_ = false;
   if (context() == nullptr) return;
   makeCurrent();
+  render_window_->GetState()->Reset();
+  render_window_->GetState()->ResetFramebufferBindings();
   render_window_->Finalize();
   doneCurrent();
 }
@@ -275,8 +290,8 @@ void VtkViewWidget::keyPressEvent(QKeyEvent* event) {
   const QPointF cursor = mapFromGlobal(QCursor::pos());
   SetInteractorPosition(cursor, event->modifiers());
   interactor_->SetKeyEventInformation((event->modifiers() & Qt::ControlModifier) ? 1 : 0,
-                                      (event->modifiers() & Qt::ShiftModifier) ? 1 : 0,
-                                      key.ascii, event->isAutoRepeat() ? 1 : 0,
+                                      (event->modifiers() & Qt::ShiftModifier) ? 1 : 0, key.ascii,
+                                      event->isAutoRepeat() ? 1 : 0,
                                       key.keysym.empty() ? nullptr : key.keysym.c_str());
   interactor_->KeyPressEvent();
   if (key.ascii != 0) interactor_->CharEvent();
@@ -286,9 +301,8 @@ void VtkViewWidget::keyPressEvent(QKeyEvent* event) {
 void VtkViewWidget::keyReleaseEvent(QKeyEvent* event) {
   const KeyInfo key = TranslateKey(*event);
   interactor_->SetKeyEventInformation((event->modifiers() & Qt::ControlModifier) ? 1 : 0,
-                                      (event->modifiers() & Qt::ShiftModifier) ? 1 : 0,
-                                      key.ascii, 0,
-                                      key.keysym.empty() ? nullptr : key.keysym.c_str());
+                                      (event->modifiers() & Qt::ShiftModifier) ? 1 : 0, key.ascii,
+                                      0, key.keysym.empty() ? nullptr : key.keysym.c_str());
   interactor_->KeyReleaseEvent();
   event->accept();
 }

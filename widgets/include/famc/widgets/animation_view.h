@@ -6,11 +6,11 @@
 // lookupTable(), with a scalar bar. GUI thread only.
 #pragma once
 
+#include <vtkNew.h>
 #include <QString>
 #include <array>
 #include <memory>
 #include <span>
-#include <vtkNew.h>
 
 #include "famc/animation.h"
 #include "famc/widgets/vtk_view_widget.h"

@@ -19,10 +19,10 @@
 // GUI thread only.
 #pragma once
 
-#include <QImage>
-#include <QOpenGLWidget>
 #include <vtkNew.h>
 #include <vtkSmartPointer.h>
+#include <QImage>
+#include <QOpenGLWidget>
 
 class vtkCamera;
 class vtkGenericOpenGLRenderWindow;

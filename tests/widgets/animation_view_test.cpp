@@ -1,0 +1,177 @@
+// AnimationView: per-frame point updates in place, scalars with a lookup table and scalar bar.
+#include <vtkActor.h>
+#include <vtkActorCollection.h>
+#include <vtkCellArray.h>
+#include <vtkFloatArray.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkRenderer.h>
+#include <vtkScalarBarActor.h>
+#include <QTest>
+#include <memory>
+
+#include "famc/widgets/animation_view.h"
+#include "gui_test_support.h"
+
+using famc::widgets::AnimationView;
+
+class AnimationViewTest : public QObject {
+  Q_OBJECT
+
+ private:
+  std::shared_ptr<const famc::Animation> sphere_ =
+      std::make_shared<const famc::Animation>(famc::testing::MakeRipplingSphere());
+
+  std::unique_ptr<AnimationView> MakeView() {
+    auto view = std::make_unique<AnimationView>();
+    const famc::Status status = view->setAnimation(sphere_);
+    if (!status.ok()) qWarning("%s", status.ToString().c_str());
+    std::array<AnimationView*, 1> views = {view.get()};
+    famc::widgets::ResetCameraToAnimations(views);
+    return view;
+  }
+
+ private slots:
+  void showsFrameZeroAfterSetAnimation() {
+    auto view = MakeView();
+    QCOMPARE(view->frame(), 0);
+    QCOMPARE(view->frameCount(), sphere_->frame_count);
+    QCOMPARE(view->surface()->GetNumberOfPoints(), vtkIdType{sphere_->vertex_count});
+    QCOMPARE(view->surface()->GetNumberOfPolys(),
+             static_cast<vtkIdType>(sphere_->triangles.size()));
+    QVERIFY(view->surfaceActor()->GetVisibility());
+  }
+
+  void pointsHoldTheChosenFrame() {
+    auto view = MakeView();
+    view->setFrame(5);
+    QCOMPARE(view->frame(), 5);
+    vtkPoints* points = view->surface()->GetPoints();
+    for (int v = 0; v < sphere_->vertex_count; v += 37) {
+      double p[3];
+      points->GetPoint(v, p);
+      const float* expected = sphere_->position(5, v);
+      for (int a = 0; a < 3; ++a) QCOMPARE(static_cast<float>(p[a]), expected[a]);
+    }
+  }
+
+  void frameIsClamped() {
+    auto view = MakeView();
+    view->setFrame(1000);
+    QCOMPARE(view->frame(), sphere_->frame_count - 1);
+    view->setFrame(-4);
+    QCOMPARE(view->frame(), 0);
+  }
+
+  void changingFrameChangesImage() {
+    auto view = MakeView();
+    QVERIFY(famc::testing::ShowAndWait(*view));
+    const QImage first = view->screenshot();
+    view->setFrame(3);
+    const QImage third = view->screenshot();
+    QVERIFY(famc::testing::CountDifferentPixels(first, third, 8) > 200);
+    view->setFrame(0);
+    QCOMPARE(famc::testing::CountDifferentPixels(first, view->screenshot(), 0), 0L);
+  }
+
+  void changingFrameKeepsActorMapperAndArrays() {
+    auto view = MakeView();
+    QVERIFY(famc::testing::ShowAndWait(*view));
+    (void)view->screenshot();
+    vtkActor* actor = view->surfaceActor();
+    vtkMapper* mapper = actor->GetMapper();
+    vtkPoints* points = view->surface()->GetPoints();
+    vtkDataArray* coordinates = points->GetData();
+    vtkCellArray* polys = view->surface()->GetPolys();
+    const vtkMTimeType polys_time = polys->GetMTime();
+    const vtkMTimeType points_time = points->GetMTime();
+    const int actors = view->renderer()->GetActors()->GetNumberOfItems();
+    QCOMPARE(actors, 1);
+    for (int f = 1; f < sphere_->frame_count; ++f) {
+      view->setFrame(f);
+      (void)view->screenshot();
+    }
+    QCOMPARE(view->surfaceActor(), actor);
+    QCOMPARE(actor->GetMapper(), mapper);
+    QCOMPARE(view->surface()->GetPoints(), points);
+    QCOMPARE(points->GetData(), coordinates);
+    QCOMPARE(view->surface()->GetPolys(), polys);
+    QCOMPARE(polys->GetMTime(), polys_time);  // triangles untouched
+    QVERIFY(points->GetMTime() > points_time);
+    QCOMPARE(view->renderer()->GetActors()->GetNumberOfItems(), actors);
+  }
+
+  void scalarsColourTheSurfaceAndShowTheBar() {
+    auto view = MakeView();
+    QVERIFY(famc::testing::ShowAndWait(*view));
+    const QImage plain = view->screenshot();
+    std::vector<float> height(sphere_->vertex_count);
+    for (int v = 0; v < sphere_->vertex_count; ++v) height[v] = sphere_->position(0, v)[1];
+    QVERIFY(view->setPointScalars(height, -1.2, 1.2, "height").ok());
+    QVERIFY(view->hasPointScalars());
+    QVERIFY(view->surfaceMapper()->GetScalarVisibility());
+    QVERIFY(view->scalarBar()->GetVisibility());
+    const QImage coloured = view->screenshot();
+    QVERIFY(famc::testing::CountDifferentPixels(plain, coloured, 16) > 1000);
+    // The lookup table runs blue (low) to red (high): the top of the sphere is reddish, the bottom
+    // bluish.
+    const QRgb top = coloured.pixel(coloured.width() / 2 - 20, coloured.height() / 4);
+    const QRgb bottom = coloured.pixel(coloured.width() / 2 - 20, coloured.height() * 3 / 4);
+    QVERIFY2(qRed(top) > qBlue(top), qPrintable(QColor(top).name()));
+    QVERIFY2(qBlue(bottom) > qRed(bottom), qPrintable(QColor(bottom).name()));
+  }
+
+  void clearingScalarsRestoresPlainSurface() {
+    auto view = MakeView();
+    QVERIFY(famc::testing::ShowAndWait(*view));
+    const QImage plain = view->screenshot();
+    std::vector<float> values(sphere_->vertex_count, 0.5f);
+    QVERIFY(view->setPointScalars(values, 0.0, 1.0, "constant").ok());
+    view->clearPointScalars();
+    QVERIFY(!view->hasPointScalars());
+    QVERIFY(!view->scalarBar()->GetVisibility());
+    QCOMPARE(famc::testing::CountDifferentPixels(plain, view->screenshot(), 0), 0L);
+  }
+
+  void badScalarsAreRefused() {
+    auto view = MakeView();
+    std::vector<float> short_values(sphere_->vertex_count - 1, 0.0f);
+    const famc::Status wrong_size = view->setPointScalars(short_values, 0.0, 1.0, "x");
+    QCOMPARE(wrong_size.code(), famc::StatusCode::kInvalidArgument);
+    QVERIFY(QString::fromStdString(wrong_size.message()).contains("vertices"));
+    std::vector<float> values(sphere_->vertex_count, 0.0f);
+    QCOMPARE(view->setPointScalars(values, 1.0, 1.0, "x").code(),
+             famc::StatusCode::kInvalidArgument);
+    QVERIFY(!view->hasPointScalars());
+  }
+
+  void invalidAnimationIsRefused() {
+    auto view = MakeView();
+    famc::Animation broken = *sphere_;
+    broken.triangles[7] = {0, 1, broken.vertex_count + 3};
+    const famc::Status status =
+        view->setAnimation(std::make_shared<const famc::Animation>(std::move(broken)));
+    QVERIFY(!status.ok());
+    QVERIFY(QString::fromStdString(status.message()).contains("triangle 7"));
+    QCOMPARE(view->frameCount(), 0);
+    QVERIFY(!view->surfaceActor()->GetVisibility());
+  }
+
+  void boundsCoverAllFrames() {
+    auto view = MakeView();
+    const auto& bounds = view->animationBounds();
+    for (int f = 0; f < sphere_->frame_count; ++f) {
+      for (int v = 0; v < sphere_->vertex_count; ++v) {
+        const float* p = sphere_->position(f, v);
+        for (int a = 0; a < 3; ++a) {
+          QVERIFY(p[a] >= bounds[2 * a] && p[a] <= bounds[2 * a + 1]);
+        }
+      }
+    }
+    QVERIFY(bounds[1] - bounds[0] > 2.0);  // the sphere slides along x
+  }
+};
+
+QTEST_MAIN(AnimationViewTest)
+#include "animation_view_test.moc"
