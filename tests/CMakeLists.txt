@@ -68,3 +68,8 @@ endif()
 if(FAMC_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# libFuzzer targets (clang): tests/fuzz; run by cmake/run-fuzzers.sh.
+if(FAMC_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()

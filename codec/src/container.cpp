@@ -86,7 +86,7 @@ StatusOr<ContainerView> ParseContainer(std::span<const uint8_t> bytes,
   FAMC_ASSIGN_OR_RETURN(view.header, r.GetBytes(header_length));
   FAMC_ASSIGN_OR_RETURN(const uint32_t header_crc, r.GetU32());
   const uint32_t actual_header_crc = Crc32(bytes.first(kPreambleBytes + header_length));
-  if (header_crc != actual_header_crc) {
+  if (!CrcMatches(header_crc, actual_header_crc)) {
     return r.Error("header CRC mismatch" + At(kPreambleBytes + header_length) + ": stored " +
                    Hex32(header_crc) + ", computed " + Hex32(actual_header_crc));
   }
@@ -116,7 +116,7 @@ StatusOr<ContainerView> ParseContainer(std::span<const uint8_t> bytes,
     }
     FAMC_ASSIGN_OR_RETURN(const auto payload, r.GetBytes(length));
     const uint32_t actual = Crc32Update(Crc32(bytes.subspan(head, 8)), payload);
-    if (crc != actual) {
+    if (!CrcMatches(crc, actual)) {
       return r.Error(name + At(head) + ": CRC mismatch: stored " + Hex32(crc) + ", computed " +
                      Hex32(actual));
     }

@@ -13,4 +13,17 @@ uint32_t Crc32(std::span<const uint8_t> bytes);
 // Crc32(a).
 uint32_t Crc32Update(uint32_t crc, std::span<const uint8_t> bytes);
 
+// True when a stored CRC accepts the computed one. Fuzzing builds of the codec (tests/fuzz
+// defines FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION) accept any stored value, so that mutated
+// inputs reach the parsers behind the checks; every other build compares.
+constexpr bool CrcMatches(uint32_t stored, uint32_t computed) {
+#ifdef FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION
+  static_cast<void>(stored);
+  static_cast<void>(computed);
+  return true;
+#else
+  return stored == computed;
+#endif
+}
+
 }  // namespace famc

@@ -83,7 +83,7 @@ class ByteReader {
     }
     *block = bytes_.subspan(pos_, size);
     pos_ += size;
-    if (Crc32(*block) != crc) {
+    if (!CrcMatches(crc, Crc32(*block))) {
       return CorruptDataError(std::string("key frame: CRC32 mismatch in block '") + field + "'");
     }
     return Status::Ok();
