@@ -1,0 +1,31 @@
+// famc/rate_control.h: encoding at a target rate (DESIGN.md 4.9).
+//
+// EncodeAtTargetRate searches the encoder's parameters (cluster count, qt, qw, qr including "no
+// residuals", residual mode) for the lowest KG whose WHOLE-FILE rate (key frame included) is at
+// or under the target: first the rd sweep's grid, then a local refinement around the best point
+// (one parameter at a time, while it improves). Every candidate is encoded through the same
+// staged Encoder, so most stages come from its cache. The result's rate is never above the
+// target; kInvalidArgument when no parameters reach it. Not thread-safe per Encoder.
+#pragma once
+
+#include "famc/encoder.h"
+#include "famc/rd_sweep.h"
+
+namespace famc {
+
+struct RateControlOptions {
+  double target_bpfv = 1.0;  // whole file
+  RdSweepOptions sweep;      // base options (improvements, modes) and the initial grid
+  int max_refinement_steps = 24;
+};
+
+struct RateControlResult {
+  RdPoint best;           // the chosen parameters and their measures
+  EncodeResult encoded;   // the stream for them
+  int candidates = 0;     // encodes evaluated
+};
+
+StatusOr<RateControlResult> EncodeAtTargetRate(Encoder& encoder, const RateControlOptions& options,
+                                               const ProgressContext& progress = {});
+
+}  // namespace famc
