@@ -116,8 +116,16 @@ class AnimationViewTest : public QObject {
     QVERIFY(famc::testing::CountDifferentPixels(plain, coloured, 16) > 1000);
     // The lookup table runs blue (low) to red (high): the top of the sphere is reddish, the bottom
     // bluish.
-    const QRgb top = coloured.pixel(coloured.width() / 2 - 20, coloured.height() / 4);
-    const QRgb bottom = coloured.pixel(coloured.width() / 2 - 20, coloured.height() * 3 / 4);
+    // Surface points facing the default camera (on +z), projected to image pixels.
+    auto pixel_at = [&](double x, double y, double z) {
+      view->renderer()->SetWorldPoint(x, y, z, 1.0);
+      view->renderer()->WorldToDisplay();
+      double d[3];
+      view->renderer()->GetDisplayPoint(d);
+      return coloured.pixel(qRound(d[0]), coloured.height() - 1 - qRound(d[1]));
+    };
+    const QRgb top = pixel_at(0.0, 0.7, 0.7);
+    const QRgb bottom = pixel_at(0.0, -0.7, 0.7);
     QVERIFY2(qRed(top) > qBlue(top), qPrintable(QColor(top).name()));
     QVERIFY2(qBlue(bottom) > qRed(bottom), qPrintable(QColor(bottom).name()));
   }

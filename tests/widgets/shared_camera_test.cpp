@@ -1,5 +1,6 @@
 // Two AnimationViews with one shared camera: a change through either re-renders both alike.
 #include <vtkCamera.h>
+#include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkRenderer.h>
 #include <QHBoxLayout>
 #include <QMouseEvent>
