@@ -22,6 +22,15 @@ namespace {
 
 using famc::bench::BenchPoint;
 
+constexpr const char* kUsage =
+    "usage: famc-bench [--sequences NAME|PATH,...] [--codecs CODEC,...] [--out DIR] [--quick]\n"
+    "         [--max-frames N] [--bits B,...] [--zstd-level L] [--threads N] [--machine TEXT]\n"
+    "         [--famc-clusters K,...] [--famc-qr Q,...] [--famc-qt-offsets O,...] [--famc-qw "
+    "W,...]\n"
+    "codecs: famc-improved famc-original draco-sequential draco-edgebreaker meshopt-frame\n"
+    "        meshopt-delta zstd-delta (default: all). Sequences: names of ../shared/data\n"
+    "        (FAMC_UNPACKED_DATA), 'sample', or paths. Writes DIR/results.{csv,md}, rd-*.png.\n";
+
 struct Args {
   std::vector<std::string> sequences = {"dance", "chicken-crossing", "cow", "horse-gallop",
                                         "crane"};
@@ -60,6 +69,10 @@ bool Parse(int argc, char** argv, Args& args) {
     const bool has_value = i + 1 < argc;
     const std::string value = has_value ? argv[i + 1] : "";
     std::vector<int> ints;
+    if (flag == "--help" || flag == "-h") {
+      std::cerr << kUsage;
+      return false;
+    }
     if (flag == "--quick") {
       args.sweep.draco_bits = args.sweep.meshopt_bits = args.sweep.zstd_bits = {8, 12};
       args.sweep.famc_clusters = {8};
@@ -131,6 +144,12 @@ std::string Environment(const Args& args) {
   return out.str();
 }
 
+std::string Failures(const std::vector<std::string>& failures) {
+  std::string out;
+  for (const auto& f : failures) out += "\nFAILED: " + f + "\n";
+  return out;
+}
+
 famc::StatusOr<std::vector<BenchPoint>> RunCodec(const std::string& codec,
                                                  const famc::Animation& animation,
                                                  const famc::bench::SweepConfig& sweep) {
@@ -151,6 +170,7 @@ int main(int argc, char** argv) {
   Args args;
   if (!Parse(argc, argv, args)) return 2;
   std::vector<BenchPoint> points;
+  std::vector<std::string> failures;
   for (const std::string& name : args.sequences) {
     const auto path = Locate(name);
     if (!path) {
@@ -172,9 +192,11 @@ int main(int argc, char** argv) {
       famc::bench::Stopwatch watch;
       auto run = RunCodec(codec, animation, args.sweep);
       if (!run.ok()) {
-        std::cerr << "famc-bench: " << animation.name << " " << codec << ": "
-                  << run.status().ToString() << "\n";
-        return 1;
+        // One codec failing on one sequence is reported, and the others still run.
+        const std::string message = animation.name + " " + codec + ": " + run.status().ToString();
+        std::cerr << "famc-bench: " << message << "\n";
+        failures.push_back(message);
+        continue;
       }
       std::cerr << "  " << codec << ": " << run->size() << " points, " << watch.Seconds() << " s\n";
       points.insert(points.end(), run->begin(), run->end());
@@ -184,12 +206,13 @@ int main(int argc, char** argv) {
   std::filesystem::create_directories(args.out, error);
   famc::Status status = famc::bench::WriteCsv(args.out / "results.csv", points);
   if (status.ok())
-    status = famc::bench::WriteMarkdown(args.out / "results.md", points, Environment(args));
+    status = famc::bench::WriteMarkdown(args.out / "results.md", points,
+                                        Environment(args) + Failures(failures));
   if (status.ok()) status = famc::bench::WritePlots(args.out, points);
   if (!status.ok()) {
     std::cerr << "famc-bench: " << status.ToString() << "\n";
     return 1;
   }
   std::cerr << "wrote " << (args.out / "results.md").string() << "\n";
-  return 0;
+  return failures.empty() ? 0 : 1;
 }
