@@ -37,8 +37,9 @@ StatusOr<MeshData> ReadMeshFile(const std::filesystem::path& file, const IoLimit
 
 // Appends a polygon's fan triangles (v0 v1 v2, v0 v2 v3, ...) and its bookkeeping.
 void AppendFan(MeshData& mesh, std::span<const int32_t> polygon, int32_t line);
-// Checks every triangle index against vertex_count; the message names the face's line.
-Status CheckIndices(const std::filesystem::path& file, const MeshData& mesh);
+// Checks every triangle index against vertex_count; the message names the face (numbered from 1)
+// and its line, and shows the index as written in the file (`index_base` 1 for OBJ, 0 for PLY).
+Status CheckIndices(const std::filesystem::path& file, const MeshData& mesh, int index_base);
 
 // "file:line: message" (line 0 omitted).
 std::string Where(const std::filesystem::path& file, int64_t line);

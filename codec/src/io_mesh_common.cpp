@@ -31,15 +31,14 @@ void AppendFan(MeshData& mesh, std::span<const int32_t> polygon, int32_t line) {
   }
 }
 
-Status CheckIndices(const std::filesystem::path& file, const MeshData& mesh) {
+Status CheckIndices(const std::filesystem::path& file, const MeshData& mesh, int index_base) {
   for (size_t t = 0; t < mesh.triangles.size(); ++t) {
     for (int32_t i : mesh.triangles[t]) {
       if (i < 0 || i >= mesh.vertex_count) {
         const int32_t face = mesh.triangle_face[t];
         return ParseError(Where(file, mesh.face_line[face]) + ": face " + std::to_string(face + 1) +
-                          " uses vertex " + std::to_string(i + 1) +
-                          " (1-based), but the file has " + std::to_string(mesh.vertex_count) +
-                          " vertices");
+                          " uses vertex index " + std::to_string(i + index_base) +
+                          ", but the file has " + std::to_string(mesh.vertex_count) + " vertices");
       }
     }
   }

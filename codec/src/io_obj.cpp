@@ -61,7 +61,7 @@ StatusOr<MeshData> ParseObj(const std::filesystem::path& file, std::string_view 
                                     std::to_string(limits.max_triangles) + " triangles");
     AppendFan(mesh, polygon, static_cast<int32_t>(scanner.line()));
   }
-  FAMC_RETURN_IF_ERROR(CheckIndices(file, mesh));
+  FAMC_RETURN_IF_ERROR(CheckIndices(file, mesh, 1));
   return mesh;
 }
 

@@ -82,7 +82,7 @@ StatusOr<MeshData> ParseOff(const std::filesystem::path& file, std::string_view 
     token = tokens.Next();
     int64_t n;
     if (ParseIntToken(token, &n) != NumberError::kNone || n < 3 || n > 1'000'000)
-      return ParseError(Where(file, scanner.line()) + ": face " + std::to_string(f) +
+      return ParseError(Where(file, scanner.line()) + ": face " + std::to_string(f + 1) +
                         " has a bad vertex count '" + std::string(token.substr(0, 40)) +
                         "' (at least 3 needed)");
     polygon.clear();
@@ -91,11 +91,11 @@ StatusOr<MeshData> ParseOff(const std::filesystem::path& file, std::string_view 
       int64_t index;
       if (ParseIntToken(token, &index) != NumberError::kNone)
         return ParseError(
-            Where(file, scanner.line()) + ": face " + std::to_string(f) + ": " +
+            Where(file, scanner.line()) + ": face " + std::to_string(f + 1) + ": " +
             (token.empty() ? "missing vertex index"
                            : "malformed vertex index '" + std::string(token.substr(0, 40)) + "'"));
       if (index < 0 || index >= nv)
-        return ParseError(Where(file, scanner.line()) + ": face " + std::to_string(f) +
+        return ParseError(Where(file, scanner.line()) + ": face " + std::to_string(f + 1) +
                           " uses vertex " + std::to_string(index) + ", outside [0, " +
                           std::to_string(nv) + ")");
       polygon.push_back(static_cast<int32_t>(index));

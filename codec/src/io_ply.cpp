@@ -307,16 +307,16 @@ StatusOr<MeshData> ParsePly(const std::filesystem::path& file, std::string_view 
         polygon.clear();
         for (int64_t k = 0; k < static_cast<int64_t>(count); ++k) {
           FAMC_RETURN_IF_ERROR(
-              source.Read(prop.type, "vertex index of face " + std::to_string(n), &value));
+              source.Read(prop.type, "vertex index of face " + std::to_string(n + 1), &value));
           if (!indices) continue;
           if (value < 0 || value >= limits.max_vertices || value != static_cast<int64_t>(value))
-            return ParseError(source.Here() + ": face " + std::to_string(n) +
+            return ParseError(source.Here() + ": face " + std::to_string(n + 1) +
                               " has bad vertex index " + std::to_string(value));
           polygon.push_back(static_cast<int32_t>(value));
         }
         if (!indices) continue;
         if (polygon.size() < 3)
-          return ParseError(source.Here() + ": face " + std::to_string(n) + " has " +
+          return ParseError(source.Here() + ": face " + std::to_string(n + 1) + " has " +
                             std::to_string(polygon.size()) + " vertices (at least 3 needed)");
         if (static_cast<int64_t>(mesh.triangles.size() + polygon.size() - 2) > limits.max_triangles)
           return ResourceExhaustedError(file.string() + ": more than " +
@@ -326,7 +326,7 @@ StatusOr<MeshData> ParsePly(const std::filesystem::path& file, std::string_view 
     }
   }
   if (!seen_vertices) return ParseError(file.string() + ": PLY file has no vertex element");
-  FAMC_RETURN_IF_ERROR(CheckIndices(file, mesh));
+  FAMC_RETURN_IF_ERROR(CheckIndices(file, mesh, 0));
   return mesh;
 }
 

@@ -204,9 +204,9 @@ StatusOr<Animation> ReadWrl(const std::filesystem::path& file, const ReadOptions
       if (polygon.empty()) continue;
       const int64_t line = c.coord_index_line[i == c.coord_index.size() ? i - 1 : i];
       if (polygon.size() < 3)
-        return ParseError(Where(file, line) + ": face " + std::to_string(mesh.face_line.size()) +
-                          " has " + std::to_string(polygon.size()) +
-                          " vertices (at least 3 needed)");
+        return ParseError(Where(file, line) + ": face " +
+                          std::to_string(mesh.face_line.size() + 1) + " has " +
+                          std::to_string(polygon.size()) + " vertices (at least 3 needed)");
       if (static_cast<int64_t>(mesh.triangles.size() + polygon.size()) > limits.max_triangles)
         return ResourceExhaustedError(file.string() + ": more than " +
                                       std::to_string(limits.max_triangles) + " triangles");

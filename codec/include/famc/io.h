@@ -10,6 +10,28 @@
 // Polygons are fan-triangulated (v0 v1 v2, v0 v2 v3, ...) without reordering vertices.
 // Errors name the file and, where there is one, the line. Sizes beyond IoLimits are refused
 // before anything is allocated. All functions are thread-safe (no shared state).
+//
+// Details (implementation: codec/src/io_*.cpp, the project's own parsers, not OpenMesh, so that
+// vertex order, duplicate positions and every face are kept exactly and errors carry line numbers):
+//   - Vertices keep the file's order; duplicate positions stay separate vertices; OBJ negative
+//     (relative) indices are supported; OBJ vt/vn/g/o/usemtl lines are ignored.
+//   - Error messages read "FILE:LINE: what" (binary files: the byte offset). Faces are numbered
+//     from 1; vertex indices are shown as written in the file (OBJ 1-based, OFF/PLY/VRML 0-based).
+//     Codes: kNotFound (missing input, empty folder, no mesh for a point cache), kIoError
+//     (unreadable), kParseError (malformed, non-finite, out of range, differing connectivity,
+//     sizes not matching the file), kResourceExhausted (IoLimits), kUnsupported (.abc, unknown
+//     extension), kCancelled.
+//   - Folders: non-mesh files (README, .mtl, ...) and subfolders are ignored; frames are read by up
+//     to 4 threads; the result and the error reported (the lowest-numbered failing frame) do not
+//     depend on timing. frame_names holds the file names.
+//   - Frame rate: mesh files and PC2 carry none, so Animation's default (25) stays; MDD uses
+//     1 / (time[1] - time[0]); VRML (keys - 1) / TimeSensor.cycleInterval, else 0 (unknown).
+//     ReadOptions::frame_rate > 0 overrides all of these.
+//   - Progress: one report per frame read (folders, point caches) or one at the end (single files),
+//     fractions increasing to 1, from the calling thread.
+//   - Writers: text floats use the shortest form that reads back bit-exactly (std::to_chars); PLY
+//     is written as ascii; PC2 with startFrame 0 and sampleRate 1. Writers refuse an animation that
+//     fails Animation::Validate() (kInvalidArgument) before writing anything.
 #pragma once
 
 #include <cstdint>
