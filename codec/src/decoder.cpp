@@ -7,6 +7,7 @@
 #include "cluster_graph.h"
 #include "cluster_transforms.h"
 #include "container.h"
+#include "decoder_segments.h"
 #include "keyframe_codec.h"
 #include "partition_coder.h"
 #include "residual_coder.h"
@@ -55,6 +56,12 @@ StatusOr<StreamInfo> ProbeStream(std::span<const uint8_t> bytes, const DecoderLi
 }
 
 StatusOr<DecodedAnimation> Decode(std::span<const uint8_t> bytes, const DecoderOptions& options) {
+  return DecodeObservingSegments(bytes, options, {});
+}
+
+StatusOr<DecodedAnimation> DecodeObservingSegments(std::span<const uint8_t> bytes,
+                                                   const DecoderOptions& options,
+                                                   const SegmentObserver& observer) {
   FAMC_ASSIGN_OR_RETURN(const Parsed p, ParseStream(bytes, options.limits));
   const StreamHeader& h = p.header;
   const int32_t n_vertices = h.vertex_count;
@@ -121,6 +128,7 @@ StatusOr<DecodedAnimation> Decode(std::span<const uint8_t> bytes, const DecoderO
       if (rdec.failed())
         return CorruptDataError("chunk RESI of segment " + std::to_string(s) + " is corrupt");
     }
+    if (observer) observer(out, first, frames, transforms, prediction);
     options.progress.Report(static_cast<double>(s + 1) / segments, "decode");
   }
   return out;
