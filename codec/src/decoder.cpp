@@ -28,6 +28,16 @@ StatusOr<Parsed> ParseStream(std::span<const uint8_t> bytes, const DecoderLimits
   Parsed p;
   FAMC_ASSIGN_OR_RETURN(p.container, ParseContainer(bytes, kFormatVersion));
   FAMC_ASSIGN_OR_RETURN(p.header, ParseHeader(p.container.header, limits));
+  // The output must stay within a fixed multiple of the input (a corrupt frame or vertex count
+  // must not allocate gigabytes from a few hundred bytes).
+  const int64_t positions = int64_t{p.header.frame_count} * p.header.vertex_count * 3;
+  if (positions > limits.max_positions_per_byte * static_cast<int64_t>(bytes.size()))
+    return ResourceExhaustedError(
+        "FAMC header: " + std::to_string(p.header.frame_count) + " frames x " +
+        std::to_string(p.header.vertex_count) + " vertices = " + std::to_string(positions) +
+        " coordinates from a " + std::to_string(bytes.size()) + "-byte stream exceed " +
+        "DecoderLimits::max_positions_per_byte (" +
+        std::to_string(limits.max_positions_per_byte) + " per byte)");
   return p;
 }
 
