@@ -48,18 +48,22 @@ StatusOr<RateControlResult> EncodeAtTargetRate(Encoder& encoder, const RateContr
   RdPoint current = *best;
 
   // Local refinement: one parameter at a time, accept any improvement that stays under the target.
-  auto evaluate = [&](const EncoderOptions& eo) -> StatusOr<RdPoint> {
+  auto evaluate = [&](const EncoderOptions& eo, bool full) -> StatusOr<RdPoint> {
     FAMC_ASSIGN_OR_RETURN(EncodeResult enc, encoder.Encode(eo));
-    FAMC_ASSIGN_OR_RETURN(const ErrorMeasures m, MeasureError(encoder.animation(), enc.reconstruction));
     RdPoint p;
+    if (full) {
+      FAMC_ASSIGN_OR_RETURN(const ErrorMeasures m, MeasureError(encoder.animation(), enc.reconstruction));
+      p.kg = m.kg;
+      p.sted = m.sted;
+      p.sted_s = m.sted_s;
+      p.sted_t = m.sted_t;
+    } else {
+      FAMC_ASSIGN_OR_RETURN(p.kg, KarniGotsmanError(encoder.animation(), enc.reconstruction));
+    }
     p.options = eo;
     p.bytes = enc.stats.bytes;
     p.bpfv = enc.stats.bpfv;
     p.bpfv_no_key = enc.stats.bpfv_no_key;
-    p.kg = m.kg;
-    p.sted = m.sted;
-    p.sted_s = m.sted_s;
-    p.sted_t = m.sted_t;
     p.clusters = enc.stats.clusters;
     p.encode_seconds = enc.stats.seconds;
     return p;
@@ -67,38 +71,39 @@ StatusOr<RateControlResult> EncodeAtTargetRate(Encoder& encoder, const RateContr
   for (int step = 0; step < options.max_refinement_steps; ++step) {
     if (progress.cancelled()) return CancelledError("rate control cancelled");
     progress.Report(0.8 + 0.2 * step / options.max_refinement_steps, "rate control");
-    std::vector<EncoderOptions> moves;
+    // Single steps, and pairs of opposite steps that trade rate between two parameters.
     const EncoderOptions& o = current.options;
-    for (int d : {-1, 1}) {
-      EncoderOptions m = o;
-      m.qr = std::clamp(o.qr + d, 0, 24);
-      moves.push_back(m);
-      m = o;
-      m.qt = std::clamp(o.qt + d, 1, 24);
-      moves.push_back(m);
-      m = o;
-      m.qw = std::clamp(o.qw + d, 1, 20);
-      moves.push_back(m);
-      m = o;
-      m.qr = std::clamp(o.qr + d, 0, 24);
-      m.qt = std::clamp(o.qt + d, 1, 24);
-      moves.push_back(m);
-    }
-    for (double f : {0.7, 1.4}) {
-      EncoderOptions m = o;
-      m.target_clusters = std::clamp<int32_t>(static_cast<int32_t>(std::lround(o.target_clusters * f)), 1,
-                                              encoder.animation().vertex_count);
-      moves.push_back(m);
-    }
+    const int32_t n_vertices = encoder.animation().vertex_count;
+    auto apply = [&](EncoderOptions m, int param, int d) {
+      switch (param) {
+        case 0: m.qr = std::clamp(m.qr + d, 0, 24); break;
+        case 1: m.qt = std::clamp(m.qt + d, 1, 24); break;
+        case 2: m.qw = std::clamp(m.qw + d, 1, 20); break;
+        default:
+          m.target_clusters = std::clamp<int32_t>(
+              static_cast<int32_t>(std::lround(m.target_clusters * (d > 0 ? 1.4 : 0.7))), 1, n_vertices);
+      }
+      return m;
+    };
+    std::vector<EncoderOptions> moves;
+    for (int a = 0; a < 4; ++a)
+      for (int d : {-1, 1}) {
+        moves.push_back(apply(o, a, d));
+        for (int b = a + 1; b < 4; ++b) moves.push_back(apply(apply(o, a, d), b, -d));
+      }
     {
       EncoderOptions m = o;
-      m.residual_mode = o.residual_mode == ResidualMode::kDct ? ResidualMode::kTemporal : ResidualMode::kDct;
-      if (o.qr > 0) moves.push_back(m);
+      m.qr = std::clamp(o.qr + 1, 0, 24);
+      m.qt = std::clamp(o.qt + 1, 1, 24);
+      moves.push_back(m);
+      EncoderOptions t = o;
+      t.residual_mode = o.residual_mode == ResidualMode::kDct ? ResidualMode::kTemporal : ResidualMode::kDct;
+      if (o.qr > 0) moves.push_back(t);
     }
     bool improved = false;
     for (const EncoderOptions& m : moves) {
       if (!tried.insert(KeyOf(m)).second) continue;
-      FAMC_ASSIGN_OR_RETURN(const RdPoint p, evaluate(m));
+      FAMC_ASSIGN_OR_RETURN(const RdPoint p, evaluate(m, false));
       ++result.candidates;
       if (p.bpfv <= options.target_bpfv && p.kg < current.kg) {
         current = p;
@@ -108,7 +113,7 @@ StatusOr<RateControlResult> EncodeAtTargetRate(Encoder& encoder, const RateContr
     if (!improved) break;
   }
   FAMC_ASSIGN_OR_RETURN(result.encoded, encoder.Encode(current.options));
-  FAMC_ASSIGN_OR_RETURN(result.best, evaluate(current.options));
+  FAMC_ASSIGN_OR_RETURN(result.best, evaluate(current.options, true));
   progress.Report(1.0, "rate control");
   return result;
 }

@@ -65,8 +65,13 @@ StatusOr<RdSweepResult> RunRdSweep(Encoder& encoder, const RdSweepOptions& o,
     eo.qw = grid[i].qw;
     eo.qr = grid[i].qr;
     FAMC_ASSIGN_OR_RETURN(EncodeResult enc, encoder.Encode(eo));
-    FAMC_ASSIGN_OR_RETURN(const ErrorMeasures m, MeasureError(original, enc.reconstruction));
     RdPoint p;
+    ErrorMeasures m;
+    if (o.measure_sted) {
+      FAMC_ASSIGN_OR_RETURN(m, MeasureError(original, enc.reconstruction));
+    } else {
+      FAMC_ASSIGN_OR_RETURN(m.kg, KarniGotsmanError(original, enc.reconstruction));
+    }
     p.options = eo;
     p.bytes = enc.stats.bytes;
     p.bpfv = enc.stats.bpfv;

@@ -83,6 +83,9 @@ struct ErrorAnalysis {
 // OK when the two animations are valid and share vertex count, frame count and triangles.
 Status CheckComparable(const Animation& original, const Animation& decoded);
 
+// KG alone, in percent (much cheaper than MeasureError: no STED). Same errors as MeasureError.
+StatusOr<double> KarniGotsmanError(const Animation& original, const Animation& decoded);
+
 StatusOr<ErrorMeasures> MeasureError(const Animation& original, const Animation& decoded,
                                      const MeasureOptions& options = {});
 StatusOr<std::vector<FrameError>> ComputeFrameErrors(const Animation& original,

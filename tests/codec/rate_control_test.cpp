@@ -1,0 +1,71 @@
+// Rate control: the chosen point never exceeds the target and is within 5% (KG) of the best point
+// a denser rd sweep finds at that rate.
+#include <gtest/gtest.h>
+
+#include "famc/io.h"
+#include "famc/rate_control.h"
+#include "synthetic.h"
+#include "test_data.h"
+
+namespace famc {
+namespace {
+
+double BestKgAtOrUnder(const std::vector<RdPoint>& points, double rate) {
+  double best = 1e300;
+  for (const RdPoint& p : points)
+    if (p.bpfv <= rate) best = std::min(best, p.kg);
+  return best;
+}
+
+void CheckRateControl(const Animation& anim, double target) {
+  Encoder encoder(std::make_shared<const Animation>(anim));
+  // The reference: a denser sweep than rate control's starting grid.
+  RdSweepOptions dense;
+  dense.cluster_counts = {6, 12, 24};
+  dense.qt_offsets = {2, 3, 4};
+  dense.qw_values = {5, 6, 7};
+  dense.qr_values = {5, 6, 7, 8, 9, 10, 11};
+  dense.measure_sted = false;
+  auto reference = RunRdSweep(encoder, dense);
+  ASSERT_TRUE(reference.ok()) << reference.status().ToString();
+  const double best = BestKgAtOrUnder(reference->points, target);
+  ASSERT_LT(best, 1e300) << "the dense sweep has no point under " << target;
+
+  RateControlOptions rc;
+  rc.target_bpfv = target;
+  rc.sweep.cluster_counts = {6, 24};
+  rc.sweep.qr_values = {5, 7, 9, 11};
+  auto chosen = EncodeAtTargetRate(encoder, rc);
+  ASSERT_TRUE(chosen.ok()) << chosen.status().ToString();
+  EXPECT_LE(chosen->encoded.stats.bpfv, target);
+  EXPECT_LE(8.0 * chosen->encoded.bytes.size() / (double(anim.vertex_count) * anim.frame_count), target);
+  EXPECT_LE(chosen->best.kg, 1.05 * best) << "rate control KG " << chosen->best.kg
+                                          << " vs dense sweep " << best;
+}
+
+TEST(RateControl, NeverAboveTargetAndNearTheDenseSweepOnTheSample) {
+  auto sample = ReadAnimation(testing::SampleInput());
+  ASSERT_TRUE(sample.ok()) << sample.status().ToString();
+  CheckRateControl(SubAnimation(*sample, 0, 30), 1.5);
+}
+
+TEST(RateControl, NeverAboveTargetAndNearTheDenseSweepOnCow) {
+  FAMC_REQUIRE_SHARED_SEQUENCE(cow, "cow");
+  auto anim = ReadAnimation(cow);
+  ASSERT_TRUE(anim.ok()) << anim.status().ToString();
+  CheckRateControl(SubAnimation(*anim, 0, 40), 2.5);
+}
+
+TEST(RateControl, UnreachableTargetIsAClearError) {
+  Encoder encoder(std::make_shared<const Animation>(testing::WavySheet()));
+  RateControlOptions rc;
+  rc.target_bpfv = 0.001;
+  rc.sweep.cluster_counts = {4};
+  rc.sweep.qr_values = {4};
+  auto chosen = EncodeAtTargetRate(encoder, rc);
+  ASSERT_FALSE(chosen.ok());
+  EXPECT_NE(chosen.status().message().find("no parameters reach"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace famc
