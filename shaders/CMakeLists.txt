@@ -3,11 +3,14 @@
 # famc::shaders::k<Name> string literals for every shaders/*.glsl.
 file(GLOB FAMC_SHADER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.glsl)
 set(FAMC_SHADERS_HEADER ${CMAKE_CURRENT_BINARY_DIR}/include/famc_shaders.h)
+# The list goes to the script as one argument: ';' must survive the shell (VERBATIM + $<SEMICOLON>).
+string(REPLACE ";" "$<SEMICOLON>" FAMC_SHADER_SOURCES_ARG "${FAMC_SHADER_SOURCES}")
 add_custom_command(OUTPUT ${FAMC_SHADERS_HEADER}
-  COMMAND ${CMAKE_COMMAND} -DOUT=${FAMC_SHADERS_HEADER} "-DSOURCES=${FAMC_SHADER_SOURCES}"
+  COMMAND ${CMAKE_COMMAND} -DOUT=${FAMC_SHADERS_HEADER} "-DSOURCES=${FAMC_SHADER_SOURCES_ARG}"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/EmbedShaders.cmake
   DEPENDS ${FAMC_SHADER_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/EmbedShaders.cmake
-  COMMENT "Embedding GLSL shaders")
+  COMMENT "Embedding GLSL shaders"
+  VERBATIM)
 add_custom_target(famc_shaders_header DEPENDS ${FAMC_SHADERS_HEADER})
 add_library(famc_shaders INTERFACE)
 add_library(famc::shaders ALIAS famc_shaders)
