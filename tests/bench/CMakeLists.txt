@@ -23,3 +23,25 @@ add_test(NAME bench_smoke.bench_improvements
          COMMAND bench_improvements --smoke --md ${CMAKE_CURRENT_BINARY_DIR}/improvements_smoke.md
                  --csv ${CMAKE_CURRENT_BINARY_DIR}/improvements_smoke.csv)
 set_tests_properties(bench_smoke.bench_improvements PROPERTIES LABELS "bench;slow" TIMEOUT 120)
+
+# famc-bench: FAMC against Draco, meshoptimizer and zstd (tests/bench/famc_bench, README).
+find_package(meshoptimizer REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+file(GLOB FAMC_BENCH_TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/famc_bench/*.cpp)
+list(REMOVE_ITEM FAMC_BENCH_TOOL_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/famc_bench/main.cpp)
+add_library(famc_bench_adapters STATIC ${FAMC_BENCH_TOOL_SOURCES})
+target_link_libraries(famc_bench_adapters PUBLIC famc::codec draco::draco
+                                          meshoptimizer::meshoptimizer PkgConfig::ZSTD)
+add_executable(famc-bench ${CMAKE_CURRENT_SOURCE_DIR}/famc_bench/main.cpp)
+target_link_libraries(famc-bench PRIVATE famc_bench_adapters)
+famc_test_defines(famc-bench)
+add_dependencies(famc-bench famc_sample)
+add_test(NAME bench_smoke.famc-bench
+         COMMAND famc-bench --sequences sample --quick --out ${CMAKE_CURRENT_BINARY_DIR}/famc-bench-smoke)
+set_tests_properties(bench_smoke.famc-bench PROPERTIES LABELS bench TIMEOUT 120)
+add_executable(famc_bench_test ${CMAKE_CURRENT_SOURCE_DIR}/famc_bench/tests/famc_bench_test.cpp)
+target_link_libraries(famc_bench_test PRIVATE famc_bench_adapters GTest::gtest GTest::gtest_main)
+target_include_directories(famc_bench_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/famc_bench)
+famc_test_defines(famc_bench_test)
+gtest_discover_tests(famc_bench_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS bench)

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <string>
@@ -13,9 +14,8 @@
 namespace famc::bench {
 namespace {
 
-// Point i = vertex i, identity attribute mapping, no deduplication; `with_tags` adds a lossless
-// int32 GENERIC attribute holding the vertex index (used once, to learn edgebreaker's order).
-std::unique_ptr<draco::Mesh> BuildMesh(const Animation& animation, int32_t frame, bool with_tags) {
+// Point i = vertex i, identity attribute mapping, no deduplication.
+std::unique_ptr<draco::Mesh> BuildMesh(const Animation& animation, int32_t frame) {
   const int32_t v_count = animation.vertex_count;
   auto mesh = std::make_unique<draco::Mesh>();
   mesh->set_num_points(static_cast<uint32_t>(v_count));
@@ -33,15 +33,6 @@ std::unique_ptr<draco::Mesh> BuildMesh(const Animation& animation, int32_t frame
   const float* xyz = animation.position(frame, 0);
   for (int32_t v = 0; v < v_count; ++v)
     pos_att->SetAttributeValue(draco::AttributeValueIndex(uint32_t(v)), xyz + size_t(v) * 3);
-  if (with_tags) {
-    draco::GeometryAttribute tag;
-    tag.Init(draco::GeometryAttribute::GENERIC, nullptr, 1, draco::DT_INT32, false, sizeof(int32_t),
-             0);
-    draco::PointAttribute* tag_att =
-        mesh->attribute(mesh->AddAttribute(tag, true, static_cast<uint32_t>(v_count)));
-    for (int32_t v = 0; v < v_count; ++v)
-      tag_att->SetAttributeValue(draco::AttributeValueIndex(uint32_t(v)), &v);
-  }
   return mesh;
 }
 
@@ -58,9 +49,8 @@ StatusOr<std::vector<uint8_t>> EncodeMesh(const draco::Mesh& mesh, DracoMethod m
   return std::vector<uint8_t>(data, data + buffer.size());
 }
 
-// Decoded points in Draco's order: positions (3 per point) and, when present, the tag attribute.
-Status DecodeMesh(const std::vector<uint8_t>& bytes, std::vector<float>& positions,
-                  std::vector<int32_t>* tags) {
+// Decoded points in Draco's order: positions, 3 per point.
+Status DecodeMesh(const std::vector<uint8_t>& bytes, std::vector<float>& positions) {
   draco::DecoderBuffer buffer;
   buffer.Init(reinterpret_cast<const char*>(bytes.data()), bytes.size());
   draco::Decoder decoder;
@@ -72,41 +62,76 @@ Status DecodeMesh(const std::vector<uint8_t>& bytes, std::vector<float>& positio
   positions.resize(size_t(mesh->num_points()) * 3);
   for (uint32_t p = 0; p < mesh->num_points(); ++p)
     pos->ConvertValue<float, 3>(pos->mapped_index(draco::PointIndex(p)), &positions[p * 3]);
-  if (tags) {
-    const draco::PointAttribute* tag = mesh->GetNamedAttribute(draco::GeometryAttribute::GENERIC);
-    if (!tag) return InternalError("draco: decoded mesh has no tag attribute");
-    tags->resize(mesh->num_points());
-    for (uint32_t p = 0; p < mesh->num_points(); ++p)
-      tag->ConvertValue<int32_t, 1>(tag->mapped_index(draco::PointIndex(p)), &(*tags)[p]);
-  }
   return Status::Ok();
 }
 
-// Edgebreaker's point order depends only on the connectivity: learn the map decoded point ->
-// input vertex once (tagged encode of frame 0) and check it on the untagged stream of frame 0.
-StatusOr<std::vector<int32_t>> LearnPointMap(const Animation& animation, int bits) {
-  FAMC_ASSIGN_OR_RETURN(const auto tagged, EncodeMesh(*BuildMesh(animation, 0, true),
-                                                      DracoMethod::kEdgebreaker, bits));
-  std::vector<float> positions;
-  std::vector<int32_t> map;
-  FAMC_RETURN_IF_ERROR(DecodeMesh(tagged, positions, &map));
-  FAMC_ASSIGN_OR_RETURN(const auto plain, EncodeMesh(*BuildMesh(animation, 0, false),
-                                                     DracoMethod::kEdgebreaker, bits));
-  FAMC_RETURN_IF_ERROR(DecodeMesh(plain, positions, nullptr));
-  if (positions.size() != map.size() * 3)
-    return InternalError("draco: edgebreaker point count differs with and without the tag");
-  const double diagonal = FrameBoundingBoxDiagonal(animation, 0);
-  const double tolerance = 2.0 * diagonal / double((uint64_t{1} << bits) - 1);
-  for (size_t p = 0; p < map.size(); ++p) {
-    if (map[p] < 0 || map[p] >= animation.vertex_count)
-      return InternalError("draco: tag out of range");
-    const float* original = animation.position(0, map[p]);
-    for (int a = 0; a < 3; ++a)
-      if (std::abs(positions[p * 3 + a] - original[a]) > tolerance)
-        return InternalError("draco: edgebreaker order differs with and without the tag (point " +
-                             std::to_string(p) + ")");
+// Edgebreaker's point order depends only on the connectivity, not on the positions or their
+// quantisation. Learn the map decoded point -> input vertex once: decode frames 0 and F/2 at
+// kMapBits and match each point to the input vertex nearest in (frame 0, frame F/2) positions
+// (two frames so that vertices that coincide in one frame are told apart). An extra index
+// attribute would be simpler but changes Draco's traversal.
+constexpr int kMapBits = 20;
+
+StatusOr<std::vector<int32_t>> LearnPointMap(const Animation& animation) {
+  const int32_t mid = animation.frame_count / 2;
+  std::vector<float> first, second;
+  for (int32_t f : {0, mid}) {
+    FAMC_ASSIGN_OR_RETURN(const auto bytes, EncodeMesh(*BuildMesh(animation, f),
+                                                       DracoMethod::kEdgebreaker, kMapBits));
+    FAMC_RETURN_IF_ERROR(DecodeMesh(bytes, f == 0 ? first : second));
+  }
+  if (first.size() != second.size())
+    return InternalError("draco: edgebreaker point count differs between frames");
+  const size_t points = first.size() / 3;
+  // Input vertices sorted by x of frame 0: candidates for a point lie in a narrow x window.
+  std::vector<int32_t> by_x(animation.vertex_count);
+  for (int32_t v = 0; v < animation.vertex_count; ++v) by_x[v] = v;
+  std::sort(by_x.begin(), by_x.end(), [&](int32_t a, int32_t b) {
+    return animation.position(0, a)[0] < animation.position(0, b)[0];
+  });
+  const double tolerance =
+      2.0 *
+      std::max(FrameBoundingBoxDiagonal(animation, 0), FrameBoundingBoxDiagonal(animation, mid)) /
+      double((1 << kMapBits) - 1);
+  std::vector<int32_t> map(points, -1);
+  for (size_t p = 0; p < points; ++p) {
+    const float x = first[p * 3];
+    auto it = std::lower_bound(by_x.begin(), by_x.end(), x - tolerance, [&](int32_t v, double t) {
+      return animation.position(0, v)[0] < t;
+    });
+    double best = tolerance * tolerance * 6;
+    for (; it != by_x.end() && animation.position(0, *it)[0] <= x + tolerance; ++it) {
+      double d2 = 0;
+      for (int a = 0; a < 3; ++a) {
+        const double d0 = first[p * 3 + a] - animation.position(0, *it)[a];
+        const double d1 = second[p * 3 + a] - animation.position(mid, *it)[a];
+        d2 += d0 * d0 + d1 * d1;
+      }
+      if (d2 < best) best = d2, map[p] = *it;
+    }
+    if (map[p] < 0)
+      return InternalError("draco: edgebreaker point " + std::to_string(p) +
+                           " matches no input vertex");
   }
   return map;
+}
+
+// Checks the map on the stream actually used (frame 0 at `bits`).
+Status CheckPointMap(const Animation& animation, const std::vector<int32_t>& map, int bits) {
+  FAMC_ASSIGN_OR_RETURN(const auto bytes,
+                        EncodeMesh(*BuildMesh(animation, 0), DracoMethod::kEdgebreaker, bits));
+  std::vector<float> positions;
+  FAMC_RETURN_IF_ERROR(DecodeMesh(bytes, positions));
+  if (positions.size() != map.size() * 3)
+    return InternalError("draco: edgebreaker point count depends on the quantisation");
+  const double tolerance =
+      2.0 * FrameBoundingBoxDiagonal(animation, 0) / double((uint64_t{1} << bits) - 1);
+  for (size_t p = 0; p < map.size(); ++p)
+    for (int a = 0; a < 3; ++a)
+      if (std::abs(positions[p * 3 + a] - animation.position(0, map[p])[a]) > tolerance)
+        return InternalError("draco: edgebreaker order depends on the quantisation (point " +
+                             std::to_string(p) + ", " + std::to_string(bits) + " bits)");
+  return Status::Ok();
 }
 
 }  // namespace
@@ -116,12 +141,15 @@ StatusOr<std::vector<BenchPoint>> RunDraco(const Animation& animation, DracoMeth
   const std::string codec =
       method == DracoMethod::kSequential ? "draco-sequential" : "draco-edgebreaker";
   const size_t n = size_t(animation.vertex_count) * 3;
+  std::vector<int32_t> map;
+  if (method == DracoMethod::kEdgebreaker) {
+    FAMC_ASSIGN_OR_RETURN(map, LearnPointMap(animation));
+  }
   std::vector<BenchPoint> points;
   for (int bits : config.draco_bits) {
     if (bits < 1 || bits > 24) return InvalidArgumentError(codec + ": bits must be 1..24");
-    std::vector<int32_t> map;
     if (method == DracoMethod::kEdgebreaker) {
-      FAMC_ASSIGN_OR_RETURN(map, LearnPointMap(animation, bits));
+      FAMC_RETURN_IF_ERROR(CheckPointMap(animation, map, bits));
     }
     BenchPoint point;
     std::vector<std::vector<uint8_t>> frames(animation.frame_count);
@@ -130,7 +158,7 @@ StatusOr<std::vector<BenchPoint>> RunDraco(const Animation& animation, DracoMeth
         [&] {
           Stopwatch watch;
           for (int32_t f = 0; f < animation.frame_count && status.ok(); ++f) {
-            auto encoded = EncodeMesh(*BuildMesh(animation, f, false), method, bits);
+            auto encoded = EncodeMesh(*BuildMesh(animation, f), method, bits);
             if (!encoded.ok())
               status = encoded.status();
             else
@@ -145,7 +173,7 @@ StatusOr<std::vector<BenchPoint>> RunDraco(const Animation& animation, DracoMeth
         [&] {
           Stopwatch watch;
           for (int32_t f = 0; f < animation.frame_count && status.ok(); ++f) {
-            status = DecodeMesh(frames[f], points_xyz, nullptr);
+            status = DecodeMesh(frames[f], points_xyz);
             float* out = decoded.data() + f * n;
             if (method == DracoMethod::kSequential) {
               if (points_xyz.size() != n)

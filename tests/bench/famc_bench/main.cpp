@@ -126,7 +126,7 @@ std::optional<std::filesystem::path> Locate(const std::string& name) {
   return famc::testing::SharedSequence(name);
 }
 
-std::string Environment(const Args& args) {
+std::string Environment(const Args& args, const std::string& command) {
   const std::time_t now = std::time(nullptr);
   char date[64];
   std::strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
@@ -140,7 +140,7 @@ std::string Environment(const Args& args) {
   std::ostringstream out;
   out << "Date: " << date << ". Machine: " << cpu << ", " << std::thread::hardware_concurrency()
       << " hardware threads" << (args.machine.empty() ? "" : ", " + args.machine)
-      << ". Build: RelWithDebInfo.\n";
+      << ". Build: RelWithDebInfo.\n\nCommand: `" << command << "`\n";
   return out.str();
 }
 
@@ -169,6 +169,13 @@ famc::StatusOr<std::vector<BenchPoint>> RunCodec(const std::string& codec,
 int main(int argc, char** argv) {
   Args args;
   if (!Parse(argc, argv, args)) return 2;
+  std::string command = "famc-bench";
+  for (int i = 1; i < argc; ++i) {
+    if (std::string(argv[i]) == "--machine")
+      ++i;  // printed as the machine description
+    else
+      command += std::string(" ") + argv[i];
+  }
   std::vector<BenchPoint> points;
   std::vector<std::string> failures;
   for (const std::string& name : args.sequences) {
@@ -207,7 +214,7 @@ int main(int argc, char** argv) {
   famc::Status status = famc::bench::WriteCsv(args.out / "results.csv", points);
   if (status.ok())
     status = famc::bench::WriteMarkdown(args.out / "results.md", points,
-                                        Environment(args) + Failures(failures));
+                                        Environment(args, command) + Failures(failures));
   if (status.ok()) status = famc::bench::WritePlots(args.out, points);
   if (!status.ok()) {
     std::cerr << "famc-bench: " << status.ToString() << "\n";
