@@ -81,6 +81,10 @@ struct DecoderLimits {
   int64_t max_triangles = 40'000'000;
   int64_t max_position_floats = int64_t{1} << 31;  // frames * vertices * 3
   int64_t max_clusters = 1'000'000;
+  // Decoded coordinates (frames * vertices * 3) per byte of the stream: bounds the output, and
+  // so the allocation, to a fixed multiple of the input. 4096 is 0.006 bits per frame and
+  // vertex, far below any real stream (the paper's are 1-10); raise it for extreme ones.
+  int64_t max_positions_per_byte = 4096;
 };
 
 struct DecoderOptions {
