@@ -21,7 +21,7 @@ struct RunResult {
   std::string out;
 };
 
-RunResult Run(const std::string& args) {
+RunResult RunFamc(const std::string& args) {
   const std::string cmd = std::string(FAMC_CLI_PATH) + " " + args + " 2>&1";
   RunResult r;
   FILE* pipe = popen(cmd.c_str(), "r");
@@ -55,21 +55,21 @@ class CodecCli : public ::testing::Test {
 };
 
 TEST_F(CodecCli, EncodeJsonReportsRatesAndChunks) {
-  const auto r = Run("encode " + sample_ + " -o " + (dir_ / "s.famc").string() + " --clusters 10 --json -q");
+  const auto r = RunFamc("encode " + sample_ + " -o " + (dir_ / "s.famc").string() + " --clusters 10 --json -q");
   ASSERT_EQ(r.exit_code, 0) << r.out;
   const auto j = JsonOf(r.out);
   ASSERT_TRUE(j.is_object()) << r.out;
   for (const char* key : {"bytes", "bpfv", "bpfv_no_key", "bytes_per_chunk", "clusters", "encode_s"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_EQ(j["clusters"], 10);
-  EXPECT_EQ(j["bytes"].get<uint64_t>(), fs::file_size(dir_ / "s.famc"));
-  EXPECT_LT(j["bpfv_no_key"].get<double>(), j["bpfv"].get<double>());
+  EXPECT_EQ(j["bytes"].template get<uint64_t>(), fs::file_size(dir_ / "s.famc"));
+  EXPECT_LT(j["bpfv_no_key"].template get<double>(), j["bpfv"].template get<double>());
 }
 
 TEST_F(CodecCli, DecodeWritesEveryFrameWithTheInputConnectivity) {
   const fs::path stream = dir_ / "s.famc";
-  ASSERT_EQ(Run("encode " + sample_ + " -o " + stream.string() + " --clusters 8 -q").exit_code, 0);
-  const auto r = Run("decode " + stream.string() + " -o " + (dir_ / "out").string() + " --format obj -q");
+  ASSERT_EQ(RunFamc("encode " + sample_ + " -o " + stream.string() + " --clusters 8 -q").exit_code, 0);
+  const auto r = RunFamc("decode " + stream.string() + " -o " + (dir_ / "out").string() + " --format obj -q");
   ASSERT_EQ(r.exit_code, 0) << r.out;
   auto original = famc::ReadAnimation(sample_);
   auto decoded = famc::ReadAnimation(dir_ / "out");
@@ -83,9 +83,9 @@ TEST_F(CodecCli, DecodeWritesEveryFrameWithTheInputConnectivity) {
 
 TEST_F(CodecCli, HighBitCountsRoundTripBelowKg001) {
   const fs::path stream = dir_ / "s.famc";
-  ASSERT_EQ(Run("encode " + sample_ + " -o " + stream.string() +
+  ASSERT_EQ(RunFamc("encode " + sample_ + " -o " + stream.string() +
                 " --qt 16 --qw 16 --qr 16 --key-bits 20 --clusters 20 -q").exit_code, 0);
-  ASSERT_EQ(Run("decode " + stream.string() + " -o " + (dir_ / "d.pc2").string() + " --format pc2 -q").exit_code, 0);
+  ASSERT_EQ(RunFamc("decode " + stream.string() + " -o " + (dir_ / "d.pc2").string() + " --format pc2 -q").exit_code, 0);
   auto original = famc::ReadAnimation(sample_);
   auto decoded = famc::ReadAnimation(dir_ / "d.pc2");
   ASSERT_TRUE(decoded.ok()) << decoded.status().ToString();
@@ -96,8 +96,8 @@ TEST_F(CodecCli, HighBitCountsRoundTripBelowKg001) {
 
 TEST_F(CodecCli, InfoOnAStreamPrintsItsHeader) {
   const fs::path stream = dir_ / "s.famc";
-  ASSERT_EQ(Run("encode " + sample_ + " -o " + stream.string() + " --clusters 8 --qr 0 -q").exit_code, 0);
-  const auto r = Run("info " + stream.string() + " --json");
+  ASSERT_EQ(RunFamc("encode " + sample_ + " -o " + stream.string() + " --clusters 8 --qr 0 -q").exit_code, 0);
+  const auto r = RunFamc("info " + stream.string() + " --json");
   ASSERT_EQ(r.exit_code, 0) << r.out;
   const auto j = JsonOf(r.out);
   EXPECT_EQ(j["vertices"], 2204);
@@ -109,12 +109,12 @@ TEST_F(CodecCli, InfoOnAStreamPrintsItsHeader) {
 
 TEST_F(CodecCli, RejectsTruncatedStream) {
   const fs::path stream = dir_ / "s.famc";
-  ASSERT_EQ(Run("encode " + sample_ + " -o " + stream.string() + " --clusters 8 -q").exit_code, 0);
+  ASSERT_EQ(RunFamc("encode " + sample_ + " -o " + stream.string() + " --clusters 8 -q").exit_code, 0);
   fs::resize_file(stream, fs::file_size(stream) / 2);
-  const auto d = Run("decode " + stream.string() + " -o " + (dir_ / "o").string() + " -q");
+  const auto d = RunFamc("decode " + stream.string() + " -o " + (dir_ / "o").string() + " -q");
   EXPECT_EQ(d.exit_code, 1);
   EXPECT_NE(d.out.find("CorruptData"), std::string::npos) << d.out;
-  const auto i = Run("info " + stream.string());
+  const auto i = RunFamc("info " + stream.string());
   EXPECT_EQ(i.exit_code, 1);
   EXPECT_FALSE(fs::exists(dir_ / "o"));
 }
@@ -122,17 +122,17 @@ TEST_F(CodecCli, RejectsTruncatedStream) {
 TEST_F(CodecCli, RejectsWrongMagic) {
   const fs::path bogus = dir_ / "bogus.famc";
   std::ofstream(bogus) << "NOTAFAMCSTREAM, just text";
-  const auto d = Run("decode " + bogus.string() + " -o " + (dir_ / "o").string() + " -q");
+  const auto d = RunFamc("decode " + bogus.string() + " -o " + (dir_ / "o").string() + " -q");
   EXPECT_EQ(d.exit_code, 1);
   EXPECT_NE(d.out.find("magic"), std::string::npos) << d.out;
 }
 
 TEST_F(CodecCli, RejectsBadOptions) {
-  const auto r = Run("encode " + sample_ + " -o " + (dir_ / "s.famc").string() + " --qt 0 -q");
+  const auto r = RunFamc("encode " + sample_ + " -o " + (dir_ / "s.famc").string() + " --qt 0 -q");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.out.find("qt"), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(dir_ / "s.famc"));
-  const auto m = Run("encode " + sample_ + " -o " + (dir_ / "s.famc").string() + " --improvements bogus -q");
+  const auto m = RunFamc("encode " + sample_ + " -o " + (dir_ / "s.famc").string() + " --improvements bogus -q");
   EXPECT_EQ(m.exit_code, 1);
   EXPECT_NE(m.out.find("bogus"), std::string::npos);
 }
@@ -140,7 +140,7 @@ TEST_F(CodecCli, RejectsBadOptions) {
 TEST_F(CodecCli, EncodeNeverLeavesAHalfWrittenOutputOnFailure) {
   const fs::path out = dir_ / "keep.famc";
   std::ofstream(out) << "previous contents";
-  const auto r = Run("encode " + (dir_ / "missing").string() + " -o " + out.string() + " -q");
+  const auto r = RunFamc("encode " + (dir_ / "missing").string() + " -o " + out.string() + " -q");
   EXPECT_EQ(r.exit_code, 1);
   std::ifstream in(out);
   std::string s((std::istreambuf_iterator<char>(in)), {});
@@ -149,23 +149,23 @@ TEST_F(CodecCli, EncodeNeverLeavesAHalfWrittenOutputOnFailure) {
 
 TEST_F(CodecCli, DecodeRefusesToOverwriteItsInput) {
   const fs::path stream = dir_ / "s.famc";
-  ASSERT_EQ(Run("encode " + sample_ + " -o " + stream.string() + " --clusters 8 -q").exit_code, 0);
+  ASSERT_EQ(RunFamc("encode " + sample_ + " -o " + stream.string() + " --clusters 8 -q").exit_code, 0);
   const auto before = fs::file_size(stream);
-  const auto r = Run("decode " + stream.string() + " -o " + stream.string() + " --format pc2 -q");
+  const auto r = RunFamc("decode " + stream.string() + " -o " + stream.string() + " --format pc2 -q");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(fs::file_size(stream), before);
 }
 
 TEST_F(CodecCli, RdPrintsAParetoFrontSortedByRate) {
-  const auto r = Run("rd " + sample_ + " --json -q --no-sted --cluster-counts 8 --points 3");
+  const auto r = RunFamc("rd " + sample_ + " --json -q --no-sted --cluster-counts 8 --points 3");
   ASSERT_EQ(r.exit_code, 0) << r.out;
   const auto j = JsonOf(r.out);
   ASSERT_TRUE(j.contains("front")) << r.out;
   const auto& front = j["front"];
   ASSERT_GE(front.size(), 2u);
   for (size_t i = 1; i < front.size(); ++i) {
-    EXPECT_GT(front[i]["bpfv_no_key"].get<double>(), front[i - 1]["bpfv_no_key"].get<double>());
-    EXPECT_LT(front[i]["kg"].get<double>(), front[i - 1]["kg"].get<double>());
+    EXPECT_GT(front[i]["bpfv_no_key"].template get<double>(), front[i - 1]["bpfv_no_key"].template get<double>());
+    EXPECT_LT(front[i]["kg"].template get<double>(), front[i - 1]["kg"].template get<double>());
   }
   EXPECT_TRUE(front[0].contains("params"));
 }
@@ -173,10 +173,10 @@ TEST_F(CodecCli, RdPrintsAParetoFrontSortedByRate) {
 TEST_F(CodecCli, TargetBpfvStaysAtOrUnderTheTarget) {
   const double target = 1.2;
   const fs::path stream = dir_ / "t.famc";
-  const auto r = Run("encode " + sample_ + " -o " + stream.string() + " --target-bpfv 1.2 --json -q");
+  const auto r = RunFamc("encode " + sample_ + " -o " + stream.string() + " --target-bpfv 1.2 --json -q");
   ASSERT_EQ(r.exit_code, 0) << r.out;
   const auto j = JsonOf(r.out);
-  EXPECT_LE(j["bpfv"].get<double>(), target);
+  EXPECT_LE(j["bpfv"].template get<double>(), target);
   EXPECT_LE(8.0 * fs::file_size(stream) / (2204.0 * 60), target);
 }
 
