@@ -16,14 +16,17 @@ command -v valgrind > /dev/null || { echo "valgrind is not installed (apt-get in
 [[ -f $sample ]] || { echo "$sample not built (cmake --build $build --target famc_sample)" >&2; exit 1; }
 mkdir -p "$out"
 "$famc" encode "$sample" -o "$out/sample.famc" -q > /dev/null
-rm -f "$out"/callgrind.out.*
+rm -rf "$out"/callgrind.out.* "$out/sample-decoded.pc2"
 valgrind --tool=callgrind --callgrind-out-file="$out/callgrind.out.decode" \
-  "$famc" decode "$out/sample.famc" -o "$out/sample-decoded.pc2" -q 2> "$out/valgrind.log" > /dev/null
+  "$famc" decode "$out/sample.famc" -o "$out/sample-decoded.pc2" --format pc2 -q 2> "$out/valgrind.log" > /dev/null
 count=$(sed -n 's/.*Collected : \([0-9]*\).*/\1/p' "$out/valgrind.log")
 [[ -n $count ]] || { echo "no instruction count in $out/valgrind.log" >&2; exit 1; }
 # Inclusive count of famc::Decode alone (bytes in memory -> positions), without start-up and I/O.
 decode=$(callgrind_annotate --inclusive=yes "$out/callgrind.out.decode" 2> /dev/null |
   sed -n 's/^ *\([0-9,]*\) .*:famc::Decode(std::span.*/\1/p' | head -1 | tr -d ,)
 echo "instructions: $count (whole famc decode process)"
-echo "instructions in famc::Decode: ${decode:-unknown}"
+# Work done by the decoder's thread pool runs outside famc::Decode's call tree: add it.
+pool=$(callgrind_annotate --inclusive=yes "$out/callgrind.out.decode" 2> /dev/null |
+  sed -n 's/^ *\([0-9,]*\) .*:start_thread .*/\1/p' | head -1 | tr -d ,)
+echo "instructions in famc::Decode: ${decode:-unknown} (calling thread) + ${pool:-0} (worker threads)"
 echo "bytes: $(stat -c %s "$out/sample.famc")"

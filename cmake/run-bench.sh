@@ -56,7 +56,7 @@ if [[ $skip != *" targets "* ]]; then
     /usr/bin/time -v "$build/app/famc" encode "$dance" -o "$build/dance.famc" -q 2>&1 |
       grep -E "Elapsed|Maximum resident|User time|System time"
     echo "command: famc decode dance.famc -o dance.pc2 -q"
-    /usr/bin/time -v "$build/app/famc" decode "$build/dance.famc" -o "$build/dance-decoded.pc2" -q 2>&1 |
+    /usr/bin/time -v "$build/app/famc" decode "$build/dance.famc" -o "$build/dance-decoded.pc2" --format pc2 -q 2>&1 |
       grep -E "Elapsed|Maximum resident|User time|System time"
     echo "(famc times include reading the 201 OBJ files / writing the .pc2; bench_codec.txt has"
     echo " the in-memory BM_EncodeFull/dance, BM_ReencodeAfterQrChange/dance, BM_Decode/dance)"

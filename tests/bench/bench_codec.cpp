@@ -1,7 +1,8 @@
 // Codec hot paths on the bundled sample and on dance (FAMC_UNPACKED_DATA; skipped when absent):
 // segmentation, transform and weight fitting, residual entropy coding and decoding, frame
 // reconstruction (skinning prediction), full encode, re-encode after a qr change, decode.
-// Stage inputs are computed once per sequence with the encoder's default options (improved).
+// Stage inputs are computed once per sequence with the encoder's default options (improved, 64
+// clusters). Times and rate counters are wall-clock (the stages use a thread pool).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -230,27 +231,48 @@ void BM_Decode(benchmark::State& state, const std::string& name) {
 
 }  // namespace
 
-BENCHMARK_CAPTURE(BM_Segmentation, sample, "sample")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_TransformFitting, sample, "sample")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_TransformFitting, dance, "dance")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_WeightFitting, sample, "sample")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_WeightFitting, dance, "dance")->Unit(benchmark::kMillisecond)->Iterations(2);
-BENCHMARK_CAPTURE(BM_ResidualEncode, sample, "sample")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_ResidualEncode, dance, "dance")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_ResidualDecode, sample, "sample")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_ResidualDecode, dance, "dance")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_FrameReconstruction, sample, "sample")->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Segmentation, sample, "sample")->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_TransformFitting, sample, "sample")
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_TransformFitting, dance, "dance")
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_WeightFitting, sample, "sample")->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_WeightFitting, dance, "dance")
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(2);
+BENCHMARK_CAPTURE(BM_ResidualEncode, sample, "sample")
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ResidualEncode, dance, "dance")->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ResidualDecode, sample, "sample")
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ResidualDecode, dance, "dance")->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FrameReconstruction, sample, "sample")
+    ->Arg(1)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_FrameReconstruction, dance, "dance")
     ->Arg(1)
     ->Arg(2)
+    ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_EncodeFull, sample, "sample")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_EncodeFull, dance, "dance")->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK_CAPTURE(BM_ReencodeAfterQrChange, sample, "sample")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_EncodeFull, sample, "sample")->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_EncodeFull, dance, "dance")
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+BENCHMARK_CAPTURE(BM_ReencodeAfterQrChange, sample, "sample")
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ReencodeAfterQrChange, dance, "dance")
+    ->UseRealTime()
     ->Unit(benchmark::kMillisecond)
     ->Iterations(3);
-BENCHMARK_CAPTURE(BM_Decode, sample, "sample")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_Decode, dance, "dance")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Decode, sample, "sample")->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Decode, dance, "dance")->UseRealTime()->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

@@ -15,13 +15,13 @@
 namespace famc::bench {
 
 struct SweepConfig {
-  std::vector<int> draco_bits = {8, 10, 11, 12, 13, 14, 16};
-  std::vector<int> meshopt_bits = {8, 10, 11, 12, 13, 14, 16};
-  std::vector<int> zstd_bits = {8, 10, 11, 12, 13, 14, 16};
+  std::vector<int> draco_bits = {8, 10, 12, 14, 16};
+  std::vector<int> meshopt_bits = {8, 10, 12, 14, 16};
+  std::vector<int> zstd_bits = {8, 10, 12, 14, 16};
   int zstd_level = 19;
   // FAMC (RunRdSweep grid); empty cluster counts: the codec's default set.
   std::vector<int32_t> famc_clusters;
-  std::vector<int> famc_qr = {0, 5, 6, 7, 8, 9, 10, 11, 12};
+  std::vector<int> famc_qr = {0, 6, 8, 10, 12};
   std::vector<int> famc_qt_offsets = {3};
   std::vector<int> famc_qw = {6};
   int famc_threads = 0;
