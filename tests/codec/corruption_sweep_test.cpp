@@ -21,12 +21,25 @@
 #include "famc/encoder.h"
 #include "synthetic.h"
 
-// Allocation accounting for this test binary: live and peak bytes of operator new.
+// Allocation accounting for this test binary: live and peak bytes of operator new. Not under
+// AddressSanitizer, which owns operator new (there the bound is not checked; ASan's own
+// allocator limits apply).
+#if defined(__SANITIZE_ADDRESS__)
+#define FAMC_UNDER_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define FAMC_UNDER_ASAN 1
+#endif
+#endif
+#ifndef FAMC_UNDER_ASAN
+#define FAMC_UNDER_ASAN 0
+#endif
+
 namespace {
 std::atomic<int64_t> g_live_bytes{0};
 std::atomic<int64_t> g_peak_bytes{0};
 
-void* CountedAlloc(size_t size, size_t align) {
+[[maybe_unused]] void* CountedAlloc(size_t size, size_t align) {
   void* p = nullptr;
   if (align <= alignof(std::max_align_t)) {
     p = std::malloc(size ? size : 1);
@@ -41,13 +54,14 @@ void* CountedAlloc(size_t size, size_t align) {
   return p;
 }
 
-void CountedFree(void* p) {
+[[maybe_unused]] void CountedFree(void* p) {
   if (!p) return;
   g_live_bytes -= static_cast<int64_t>(malloc_usable_size(p));
   std::free(p);
 }
 }  // namespace
 
+#if !FAMC_UNDER_ASAN
 void* operator new(size_t n) { return CountedAlloc(n, 0); }
 void* operator new[](size_t n) { return CountedAlloc(n, 0); }
 void* operator new(size_t n, std::align_val_t a) { return CountedAlloc(n, size_t(a)); }
@@ -60,6 +74,7 @@ void operator delete(void* p, std::align_val_t) noexcept { CountedFree(p); }
 void operator delete[](void* p, std::align_val_t) noexcept { CountedFree(p); }
 void operator delete(void* p, size_t, std::align_val_t) noexcept { CountedFree(p); }
 void operator delete[](void* p, size_t, std::align_val_t) noexcept { CountedFree(p); }
+#endif
 
 namespace famc {
 namespace {
@@ -177,6 +192,7 @@ double Since(std::chrono::steady_clock::time_point start) {
 }
 
 TEST(CorruptionSweepTest, GoldenStreamDecodesWithinTheAllocationBound) {
+  if (FAMC_UNDER_ASAN) GTEST_SKIP() << "allocations are not counted under AddressSanitizer";
   const Golden& golden = GoldenStream();
   SweepTotals totals;
   CheckDecode(golden.bytes, true, "golden", totals);
