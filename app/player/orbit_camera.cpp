@@ -59,7 +59,7 @@ void OrbitCamera::Frame(std::span<const float> positions) {
   const Vec3 d = Sub(hi, lo);
   target = {(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2};
   const float diagonal = std::max(std::sqrt(Dot(d, d)), 1e-6f);
-  distance = 0.5f * diagonal / std::tan(fov_y / 2) * 1.1f;
+  distance = 0.5f * diagonal / std::tan(fov_y / 2) * 1.5f;  // margin for the motion
 }
 
 void OrbitCamera::Orbit(float dx_pixels, float dy_pixels) {

@@ -82,7 +82,7 @@ TEST_F(CaptureTest, MeshCoversPartOfTheImage) {
   for (size_t p = 0; p < image->rgb.size(); p += 3)
     if (!std::equal(corner, corner + 3, image->rgb.data() + p)) ++covered;
   const double fraction = static_cast<double>(covered) / (image->width * image->height);
-  EXPECT_GT(fraction, 0.05);
+  EXPECT_GT(fraction, 0.01);  // the sample is a thin bending rod
   EXPECT_LT(fraction, 0.95);
 }
 
