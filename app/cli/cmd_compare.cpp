@@ -1,0 +1,173 @@
+// `famc compare INPUT --a MODE_OR_LIST --b MODE_OR_LIST [--json] [--metric kg|sted]
+// [--cluster-counts ...] [--points N] [encoder options]`: the rate-distortion sweep for two sets
+// of improvements on the same grid, their Pareto fronts, the paper's Table 2 measure and the
+// Bjontegaard delta rate of b over a.
+#include <algorithm>
+#include <cstdio>
+#include <memory>
+#include <vector>
+
+#include "cli_util.h"
+#include "command.h"
+#include "famc/rd_curve.h"
+
+namespace famc::cli {
+namespace {
+
+struct CompareArgs {
+  std::string input, mesh, a = "original", b = "improved", metric = "kg";
+  std::string a_basis, b_basis, a_cross_scale, b_cross_scale;
+  bool json = false, quiet = false;
+  int points = 0;
+  std::vector<int32_t> clusters;
+  EncoderFlags flags;
+  CLI::App* sub = nullptr;
+};
+
+double Distortion(const RdPoint& p, bool sted) { return sted ? p.sted : p.kg; }
+
+// Pareto front of (bpfv_no_key, KG or STED), by increasing rate.
+std::vector<RdPoint> MetricFront(std::vector<RdPoint> points, bool sted) {
+  std::sort(points.begin(), points.end(), [&](const RdPoint& x, const RdPoint& y) {
+    return x.bpfv_no_key != y.bpfv_no_key ? x.bpfv_no_key < y.bpfv_no_key
+                                          : Distortion(x, sted) < Distortion(y, sted);
+  });
+  std::vector<RdPoint> front;
+  for (const RdPoint& p : points)
+    if (front.empty() || Distortion(p, sted) < Distortion(front.back(), sted)) front.push_back(p);
+  return front;
+}
+
+std::vector<RdCurvePoint> Curve(const std::vector<RdPoint>& front, bool sted) {
+  std::vector<RdCurvePoint> curve;
+  for (const RdPoint& p : front) curve.push_back({p.bpfv_no_key, Distortion(p, sted)});
+  return curve;
+}
+
+// The per-side overrides of --basis / --cross-scale ("" keeps the shared value).
+Status ApplySide(const std::string& basis, const std::string& cross_scale, EncoderOptions& o) {
+  if (basis == "centroid")
+    o.basis = ControlPointBasis::kCentroidRadius;
+  else if (basis == "origin")
+    o.basis = ControlPointBasis::kOriginAxes;
+  else if (!basis.empty())
+    return InvalidArgumentError("--a-basis/--b-basis must be centroid or origin");
+  if (cross_scale == "radius")
+    o.cross_product_scale = CrossProductScale::kRadius;
+  else if (cross_scale == "geometric")
+    o.cross_product_scale = CrossProductScale::kGeometricMean;
+  else if (!cross_scale.empty())
+    return InvalidArgumentError("--a-cross-scale/--b-cross-scale must be radius or geometric");
+  return {};
+}
+
+void PrintFront(const char* name, const std::string& improvements, const std::vector<RdPoint>& f) {
+  std::printf("%s: %s\n", name, improvements.c_str());
+  std::printf("  %-11s %-9s %-11s %-4s %-4s %-4s %-8s\n", "bpfv_nokey", "KG", "STED", "qt", "qw",
+              "qr", "clusters");
+  for (const RdPoint& p : f)
+    std::printf("  %-11.4f %-9.4f %-11.6f %-4d %-4d %-4d %-8d\n", p.bpfv_no_key, p.kg, p.sted,
+                p.options.qt, p.options.qw, p.options.qr, p.clusters);
+}
+
+int RunCompare(CompareArgs& args) {
+  if (args.sub->count("--mode") || args.sub->count("--improvements"))
+    return Fail(InvalidArgumentError(
+        "compare takes the improvements from --a and --b, not --mode/--improvements"));
+  if (args.metric != "kg" && args.metric != "sted")
+    return Fail(InvalidArgumentError("--metric must be kg or sted, not '" + args.metric + "'"));
+  const bool sted = args.metric == "sted";
+  if (Status s = args.flags.Resolve(); !s.ok()) return Fail(s);
+  RdSweepOptions sweep[2];
+  const std::string* sides[2] = {&args.a, &args.b};
+  for (int i = 0; i < 2; ++i) {
+    auto improvements = ParseImprovements(*sides[i]);
+    if (!improvements.ok())
+      return Fail(InvalidArgumentError(std::string(i ? "--b: " : "--a: ") +
+                                       improvements.status().message()));
+    sweep[i].base = args.flags.options;
+    sweep[i].base.improvements = *improvements;
+    if (Status s = ApplySide(i ? args.b_basis : args.a_basis,
+                             i ? args.b_cross_scale : args.a_cross_scale, sweep[i].base);
+        !s.ok())
+      return Fail(s);
+    sweep[i].cluster_counts = args.clusters;
+    sweep[i].measure_sted = sted;
+    // The same residual levels as `famc rd --points N`: spread over 4..14 bits.
+    for (int k = 0; k < args.points; ++k)
+      sweep[i].qr_values.push_back(
+          args.points == 1 ? 9 : 4 + (10 * k + (args.points - 1) / 2) / (args.points - 1));
+  }
+  auto anim = ReadInput(args.input, args.mesh, !args.quiet);
+  if (!anim.ok()) return Fail(anim.status());
+  if (Status s = anim->Validate(); !s.ok()) return Fail(s);
+  const auto shared = std::make_shared<const Animation>(std::move(*anim));
+
+  std::vector<RdPoint> fronts[2];
+  for (int i = 0; i < 2; ++i) {
+    Encoder encoder(shared);  // each side caches its own stages
+    ProgressBar bar(!args.quiet);
+    auto result = RunRdSweep(encoder, sweep[i], bar.context());
+    bar.Finish();
+    if (!result.ok()) return Fail(result.status());
+    fronts[i] = MetricFront(result->points, sted);
+  }
+  const auto curve_a = Curve(fronts[0], sted), curve_b = Curve(fronts[1], sted);
+  auto table2 = MeanRelativeDistortionGap(curve_a, curve_b);
+  if (!table2.ok()) return Fail(table2.status());
+  auto bd_rate = BjontegaardDeltaRate(curve_a, curve_b);
+  if (!bd_rate.ok()) return Fail(bd_rate.status());
+
+  const std::string names[2] = {ImprovementsToString(sweep[0].base.improvements),
+                                ImprovementsToString(sweep[1].base.improvements)};
+  if (args.json) {
+    nlohmann::json out = {{"input", args.input}, {"metric", args.metric}};
+    for (int i = 0; i < 2; ++i) {
+      nlohmann::json front = nlohmann::json::array();
+      for (const RdPoint& p : fronts[i]) front.push_back(RdPointJson(p));
+      out[i ? "b" : "a"] = {{"improvements", names[i]}, {"front", front}};
+    }
+    out["table2_improvement_percent"] = *table2;
+    out["bd_rate_percent"] = *bd_rate;
+    std::printf("%s\n", out.dump(2).c_str());
+    return 0;
+  }
+  std::printf("Pareto fronts of (bpfv without key frame, %s)\n", sted ? "STED" : "KG");
+  PrintFront("a", names[0], fronts[0]);
+  PrintFront("b", names[1], fronts[1]);
+  std::printf("Table 2 measure (mean relative %s improvement of b over a): %.3f %%\n",
+              sted ? "STED" : "KG", *table2);
+  std::printf("Bjontegaard delta rate of b against a: %.3f %%\n", *bd_rate);
+  return 0;
+}
+
+Registrar kRegistrar(
+    "compare", "rate-distortion sweeps of two improvement sets: fronts, Table 2 measure, BD-rate",
+    [](CLI::App* sub) {
+      auto a = std::make_shared<CompareArgs>();
+      a->sub = sub;
+      sub->add_option("input", a->input, "animation input")->required();
+      sub->add_option("--mesh", a->mesh, "connectivity for .pc2/.mdd input");
+      sub->add_option("--a", a->a, "reference: original | improved | a list of improvements")
+          ->capture_default_str();
+      sub->add_option("--b", a->b, "candidate: original | improved | a list of improvements")
+          ->capture_default_str();
+      sub->add_option("--metric", a->metric, "kg | sted: the distortion of the fronts and measures")
+          ->capture_default_str();
+      sub->add_option("--points", a->points,
+                      "number of residual levels swept (default 9 + no residuals)");
+      sub->add_option("--cluster-counts", a->clusters, "cluster counts swept (default 8, 24, 64)");
+      sub->add_option("--a-basis", a->a_basis, "control points of a only: centroid | origin");
+      sub->add_option("--b-basis", a->b_basis, "control points of b only: centroid | origin");
+      sub->add_option("--a-cross-scale", a->a_cross_scale,
+                      "3.5 scale of a only: radius | geometric");
+      sub->add_option("--b-cross-scale", a->b_cross_scale,
+                      "3.5 scale of b only: radius | geometric");
+      sub->add_flag("--json", a->json, "print JSON");
+      sub->add_flag("-q,--quiet", a->quiet, "no progress bar");
+      a->flags.Add(sub);
+      return [a] { return RunCompare(*a); };
+    });
+
+}  // namespace
+}  // namespace famc::cli
