@@ -2,13 +2,16 @@
 
 #include <QAction>
 #include <QCloseEvent>
+#include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QInputDialog>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPainter>
 #include <QProgressBar>
+#include <QScrollArea>
 #include <QSettings>
 #include <QSplitter>
 #include <QStatusBar>
@@ -19,6 +22,13 @@
 
 #include "famc/progress.h"
 #include "famc/widgets/animation_view.h"
+#include "famc/widgets/encode_controller.h"
+#include "famc/widgets/encode_panel.h"
+#include "famc/widgets/heatmap_panel.h"
+#include "famc/widgets/heatmap_presenter.h"
+#include "famc/widgets/rd_chart.h"
+#include "famc/widgets/readouts_panel.h"
+#include "famc/widgets/screenshot_sidecar.h"
 #include "famc/widgets/timeline_widget.h"
 
 namespace famc::widgets {
@@ -88,11 +98,23 @@ InspectorWindow::InspectorWindow(AnimationLoader loader, QWidget* parent)
   progress_bar_->setRange(0, 100);
   progress_bar_->setMaximumWidth(220);
   progress_bar_->setVisible(false);
+  encode_status_ = new QLabel(this);
+  encode_status_->setObjectName("encodeStatusLabel");
+  encode_status_->setMaximumWidth(420);  // a long codec error must not widen the window
+  encode_progress_ = new QProgressBar(this);
+  encode_progress_->setObjectName("encodeProgressBar");
+  encode_progress_->setRange(0, 100);
+  encode_progress_->setMaximumWidth(160);
+  encode_progress_->setFormat(tr("encode %p%"));
+  encode_progress_->setVisible(false);
   statusBar()->addWidget(info_label_, 1);
+  statusBar()->addPermanentWidget(encode_status_);
+  statusBar()->addPermanentWidget(encode_progress_);
   statusBar()->addPermanentWidget(progress_bar_);
 
   connect(&watcher_, &QFutureWatcher<std::shared_ptr<LoadResult>>::finished, this,
           &InspectorWindow::OnLoadFinished);
+  CreateEncodeDocks();
   CreateActions();
   resize(1280, 760);
   RestoreSettings();
@@ -101,6 +123,91 @@ InspectorWindow::InspectorWindow(AnimationLoader loader, QWidget* parent)
 InspectorWindow::~InspectorWindow() {
   if (cancel_) cancel_->Cancel();
   watcher_.waitForFinished();
+  encode_controller_->cancel();
+  delete heatmap_presenter_;  // its overlays detach from the views, which must still exist
+}
+
+void InspectorWindow::CreateEncodeDocks() {
+  encode_controller_ = new EncodeController(this);
+  encode_panel_ = new EncodePanel(this);
+  encode_panel_->setObjectName("encodePanel");
+  readouts_ = new ReadoutsPanel(this);
+  readouts_->setObjectName("readoutsPanel");
+  heatmap_panel_ = new HeatmapPanel(this);
+  heatmap_panel_->setObjectName("heatmapPanel");
+  heatmap_presenter_ = new HeatmapPresenter(original_view_, decoded_view_, this);
+  rd_chart_ = new RdChart(this);
+  rd_chart_->setObjectName("rdChart");
+  AddDock(tr("Encode"), "encodeDock", encode_panel_, Qt::LeftDockWidgetArea);
+  AddDock(tr("Read-outs"), "readoutsDock", readouts_, Qt::LeftDockWidgetArea);
+  QDockWidget* heatmap_dock =
+      AddDock(tr("Heatmap"), "heatmapDock", heatmap_panel_, Qt::RightDockWidgetArea);
+  QDockWidget* rd_dock =
+      AddDock(tr("Rate-distortion"), "rdDock", rd_chart_, Qt::RightDockWidgetArea);
+  tabifyDockWidget(heatmap_dock, rd_dock);
+  heatmap_dock->raise();
+
+  connect(heatmap_panel_, &HeatmapPanel::settingsChanged, heatmap_presenter_,
+          &HeatmapPresenter::setSettings);
+  connect(heatmap_presenter_, &HeatmapPresenter::rangeChanged, heatmap_panel_,
+          &HeatmapPanel::showRange);
+  connect(timeline_, &TimelineWidget::frameChanged, heatmap_presenter_,
+          &HeatmapPresenter::setFrame);
+  connect(rd_chart_, &RdChart::computeRequested, this,
+          [this] { rd_chart_->compute(encode_panel_->options()); });
+  connect(encode_panel_, &EncodePanel::optionsChanged, this,
+          [this](const EncoderOptions& options) { encode_controller_->requestEncode(options); });
+  connect(encode_controller_, &EncodeController::encodeStarted, this, [this] {
+    encode_progress_->setValue(0);
+    encode_progress_->setVisible(true);
+    encode_status_->setText(tr("Encoding..."));
+  });
+  connect(encode_controller_, &EncodeController::progressChanged, this,
+          [this](int percent, const QString& stage) {
+            encode_progress_->setValue(percent);
+            encode_status_->setText(tr("Encoding: %1").arg(stage));
+          });
+  connect(encode_controller_, &EncodeController::resultReady, this,
+          &InspectorWindow::OnEncodeResult);
+  connect(encode_controller_, &EncodeController::encodeFailed, this,
+          [this](qint64, const QString& message) {
+            encode_progress_->setVisible(encode_controller_->isBusy());
+            encode_status_->setText(tr("Encode failed: %1").arg(message));
+            encode_status_->setToolTip(message);
+          });
+}
+
+QDockWidget* InspectorWindow::AddDock(const QString& title, const char* name, QWidget* body,
+                                      Qt::DockWidgetArea area) {
+  // In a scroll area, so that the panels never force a minimum window size.
+  auto* scroll = new QScrollArea(this);
+  scroll->setWidget(body);
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  auto* dock = new QDockWidget(title, this);
+  dock->setObjectName(name);
+  dock->setWidget(scroll);
+  addDockWidget(area, dock);
+  return dock;
+}
+
+void InspectorWindow::OnEncodeResult() {
+  const std::shared_ptr<const EncodeOutcome>& outcome = encode_controller_->lastResult();
+  encode_progress_->setVisible(encode_controller_->isBusy());
+  if (outcome == nullptr) return;
+  if (Status status = setDecoded(outcome->decoded); !status.ok()) {
+    encode_status_->setText(
+        tr("Cannot show the result: %1").arg(QString::fromStdString(status.ToString())));
+    return;
+  }
+  decoded_title_->setText(tr("Decoded (%1 bpfv, KG %2)")
+                              .arg(outcome->stats.bpfv, 0, 'f', 3)
+                              .arg(outcome->measures.kg, 0, 'f', 3));
+  readouts_->setOutcome(*outcome);
+  heatmap_presenter_->setFrame(timeline_->frame());
+  heatmap_presenter_->setOutcome(outcome);
+  rd_chart_->setCurrentPoint(outcome->stats.bpfv_no_key, outcome->measures.kg);
+  encode_status_->setText(tr("Encoded in %1 ms").arg(outcome->stats.seconds * 1000, 0, 'f', 0));
 }
 
 void InspectorWindow::CreateActions() {
@@ -111,6 +218,7 @@ void InspectorWindow::CreateActions() {
   QAction* open_folder =
       file->addAction(tr("Open &Folder..."), this, &InspectorWindow::showOpenFolderDialog);
   open_folder->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
+  file->addAction(tr("&Export Screenshot..."), this, &InspectorWindow::showExportScreenshotDialog);
   file->addSeparator();
   QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
   quit->setShortcut(QKeySequence::Quit);
@@ -147,6 +255,11 @@ Status InspectorWindow::setOriginal(std::shared_ptr<const Animation> animation) 
   setWindowTitle(name.isEmpty() ? tr("FAMC Inspector") : tr("FAMC Inspector - %1").arg(name));
   info_label_->setText(Describe(*animation));
   resetCamera();
+  readouts_->clear();
+  heatmap_presenter_->setOutcome(nullptr);
+  rd_chart_->setOriginal(animation);
+  encode_controller_->setOriginal(animation);
+  encode_controller_->requestEncode(encode_panel_->options());
   return Status::Ok();
 }
 
@@ -269,6 +382,52 @@ QImage InspectorWindow::screenshot() {
     painter.drawImage(QRect(origin, view->size()), view->screenshot());
   }
   return image;
+}
+
+Status InspectorWindow::exportScreenshot(const QString& png_path, ScreenshotViews views,
+                                         int scale) {
+  QImage image;
+  if (views == ScreenshotViews::kBoth) {
+    StatusOr<QImage> left = RenderViewAtScale(*original_view_, scale);
+    if (!left.ok()) return left.status();
+    StatusOr<QImage> right = RenderViewAtScale(*decoded_view_, scale);
+    if (!right.ok()) return right.status();
+    image = ComposeSideBySide(*left, *right, 4 * scale);
+  } else {
+    AnimationView* view = views == ScreenshotViews::kOriginal ? original_view_ : decoded_view_;
+    StatusOr<QImage> single = RenderViewAtScale(*view, scale);
+    if (!single.ok()) return single.status();
+    image = std::move(single).value();
+  }
+  ScreenshotContext context;
+  context.input = current_path_;
+  context.frame = timeline_->frame();
+  context.views = views;
+  context.scale = scale;
+  context.camera = original_view_->camera();
+  context.outcome = encode_controller_->lastResult().get();
+  context.heatmap = heatmap_presenter_->settings();
+  context.colour_range = heatmap_presenter_->currentRange();
+  return SaveScreenshot(image, ScreenshotSidecar(context), png_path);
+}
+
+void InspectorWindow::showExportScreenshotDialog() {
+  bool ok = false;
+  const QString views = QInputDialog::getItem(this, tr("Export Screenshot"), tr("Views"),
+                                              {"both", "original", "decoded"}, 0, false, &ok);
+  if (!ok) return;
+  const QString scale = QInputDialog::getItem(this, tr("Export Screenshot"), tr("Scale"),
+                                              {"1", "2", "4"}, 0, false, &ok);
+  if (!ok) return;
+  const QString path = QFileDialog::getSaveFileName(this, tr("Export Screenshot"), QString(),
+                                                    tr("PNG images (*.png)"));
+  if (path.isEmpty()) return;
+  const Status status = exportScreenshot(path, ParseScreenshotViews(views).value(), scale.toInt());
+  if (status.ok()) {
+    encode_status_->setText(tr("Saved %1").arg(path));
+  } else {
+    ShowError(tr("Cannot export the screenshot"), QString::fromStdString(status.ToString()));
+  }
 }
 
 void InspectorWindow::closeEvent(QCloseEvent* event) {

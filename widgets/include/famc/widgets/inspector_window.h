@@ -4,8 +4,14 @@
 // below them, File > Open (file or folder). Loading runs on a worker thread (QtConcurrent) with
 // a progress bar in the status bar; a failed load shows a (non-blocking) message box with the
 // Status message and keeps the previous animation. Until the codec fills the decoded side it
-// shows the original. Window geometry is stored with QSettings (organisation and application
-// name of the QCoreApplication). GUI thread only.
+// shows the original. Live re-encoding: the Encode dock (EncodePanel) drives an EncodeController
+// on the shown original; every finished re-encode replaces the decoded side and the Read-outs
+// dock (ReadoutsPanel), the progress shows in the status bar, a codec error goes to the status
+// bar's encode label and the last good result stays. The Heatmap dock (HeatmapPanel) colours both
+// views through a HeatmapPresenter (one range for both) and toggles cluster borders; the RD dock
+// (RdChart) computes Pareto fronts on request and marks the current encode. Window geometry is
+// stored with QSettings (organisation and application name of the QCoreApplication). GUI thread
+// only.
 #pragma once
 
 #include <QFutureWatcher>
@@ -15,7 +21,9 @@
 #include "famc/animation.h"
 #include "famc/status.h"
 #include "famc/widgets/animation_loader.h"
+#include "famc/widgets/screenshot_export.h"
 
+class QDockWidget;
 class QLabel;
 class QProgressBar;
 class QSplitter;
@@ -27,6 +35,12 @@ class CancellationToken;
 namespace famc::widgets {
 
 class AnimationView;
+class EncodeController;
+class EncodePanel;
+class HeatmapPanel;
+class HeatmapPresenter;
+class RdChart;
+class ReadoutsPanel;
 class TimelineWidget;
 
 class InspectorWindow : public QMainWindow {
@@ -55,10 +69,21 @@ class InspectorWindow : public QMainWindow {
 
   // The whole window as an image, the OpenGL views included (device pixels).
   QImage screenshot();
+  // Renders `views` (side by side for kBoth) at `scale` (1, 2 or 4) and writes `png_path` plus
+  // its JSON sidecar (input, parameters, frame, camera, colour range, measures), atomically.
+  Status exportScreenshot(const QString& png_path, ScreenshotViews views, int scale);
 
   AnimationView* originalView() const { return original_view_; }
   AnimationView* decodedView() const { return decoded_view_; }
   TimelineWidget* timeline() const { return timeline_; }
+  EncodePanel* encodePanel() const { return encode_panel_; }
+  EncodeController* encodeController() const { return encode_controller_; }
+  ReadoutsPanel* readoutsPanel() const { return readouts_; }
+  HeatmapPanel* heatmapPanel() const { return heatmap_panel_; }
+  HeatmapPresenter* heatmapPresenter() const { return heatmap_presenter_; }
+  RdChart* rdChart() const { return rd_chart_; }
+  // The status-bar label with the state of the live re-encode (progress, errors).
+  QLabel* encodeStatusLabel() const { return encode_status_; }
   // The path of the animation shown (empty for in-memory ones).
   const QString& currentPath() const { return current_path_; }
 
@@ -66,6 +91,7 @@ class InspectorWindow : public QMainWindow {
   void resetCamera();
   void showOpenFileDialog();
   void showOpenFolderDialog();
+  void showExportScreenshotDialog();
 
  signals:
   // ok: the animation at `path` is shown; otherwise `message` is the Status text shown.
@@ -77,6 +103,10 @@ class InspectorWindow : public QMainWindow {
  private:
   struct LoadResult;
   void CreateActions();
+  void CreateEncodeDocks();
+  QDockWidget* AddDock(const QString& title, const char* name, QWidget* body,
+                       Qt::DockWidgetArea area);
+  void OnEncodeResult();
   void OnLoadFinished();
   void ShowError(const QString& title, const QString& message);
   void SaveSettings() const;
@@ -91,6 +121,14 @@ class InspectorWindow : public QMainWindow {
   TimelineWidget* timeline_;
   QProgressBar* progress_bar_;
   QLabel* info_label_;
+  QLabel* encode_status_;
+  QProgressBar* encode_progress_;
+  EncodePanel* encode_panel_;
+  ReadoutsPanel* readouts_;
+  EncodeController* encode_controller_;
+  HeatmapPanel* heatmap_panel_;
+  HeatmapPresenter* heatmap_presenter_;
+  RdChart* rd_chart_;
   QString current_path_;
   QString loading_path_;
   std::shared_ptr<CancellationToken> cancel_;

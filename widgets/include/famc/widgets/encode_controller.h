@@ -1,0 +1,94 @@
+// famc/widgets/encode_controller.h: live re-encoding of the loaded animation in the background.
+//
+// The controller owns one staged famc::Encoder per original animation and runs, on a worker
+// thread (QtConcurrent), Encode -> Decode(bytes) -> AnalyzeError (with the per-vertex maps). Only
+// one job runs at a time: requestEncode() while a job runs cancels it through its
+// famc::CancellationToken and queues the new options (the newest request wins; older queued ones
+// are dropped). Results, progress and errors arrive as signals on the GUI thread; the GUI thread
+// never waits for the codec except in the destructor (which cancels first). A failed encode
+// keeps the last good result. GUI thread only (the signals are emitted on the GUI thread).
+#pragma once
+
+#include <QFutureWatcher>
+#include <QObject>
+#include <QString>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "famc/animation.h"
+#include "famc/encoder.h"
+#include "famc/metrics.h"
+#include "famc/options.h"
+
+namespace famc {
+class CancellationToken;
+}
+
+namespace famc::widgets {
+
+// Everything one finished re-encode produced. Immutable once delivered; shared between readers.
+struct EncodeOutcome {
+  EncoderOptions options;                    // as requested (threads as run)
+  EncodeStats stats;                         // bytes, bpfv with/without key frame, chunks, clusters
+  std::vector<uint8_t> bytes;                // the .famc stream
+  std::shared_ptr<const Animation> decoded;  // Decode(bytes).animation
+  std::vector<int32_t> partition;            // cluster id per vertex
+  std::vector<float> own_weight;             // w0: the weight of each vertex's own cluster
+  ErrorMeasures measures;                    // KG, STED (s, t), RMS/max vs the original
+  VertexErrorMaps maps;                      // per-frame, per-vertex displacement / sigma / ted
+  double decode_seconds = 0;                 // wall time of Decode(bytes)
+  double measure_seconds = 0;                // wall time of AnalyzeError
+  int64_t request_id = 0;                    // the requestEncode() call this answers
+};
+
+class EncodeController : public QObject {
+  Q_OBJECT
+
+ public:
+  explicit EncodeController(QObject* parent = nullptr);
+  // Cancels a running job and waits for it to return.
+  ~EncodeController() override;
+
+  // The animation to encode (shared, not copied; must not change afterwards). Cancels a running
+  // job, drops any queued request and the last result. Null clears.
+  void setOriginal(std::shared_ptr<const Animation> original);
+  const std::shared_ptr<const Animation>& original() const { return original_; }
+
+  // Encodes the original with `options` in the background; returns the request id (0 when no
+  // original is set, nothing done). options.threads == 0 uses all cores but one (at least one).
+  int64_t requestEncode(const EncoderOptions& options);
+  // Cancels the running job and drops the queued request.
+  void cancel();
+
+  bool isBusy() const;
+  // The newest successful result; null before the first one.
+  const std::shared_ptr<const EncodeOutcome>& lastResult() const { return last_result_; }
+
+ signals:
+  void encodeStarted(qint64 request_id);
+  // percent 0..100 of the running job, `stage` a short stage name.
+  void progressChanged(int percent, const QString& stage);
+  // lastResult() now holds a new outcome.
+  void resultReady(qint64 request_id);
+  // The job failed (not cancelled); the last result stays. `message` is the Status text.
+  void encodeFailed(qint64 request_id, const QString& message);
+
+ private:
+  struct Job;
+  struct JobResult;
+  void StartQueued();
+  void OnJobFinished();
+
+  std::shared_ptr<const Animation> original_;
+  std::shared_ptr<Encoder> encoder_;
+  int64_t generation_ = 0;  // bumped by setOriginal: results of older generations are dropped
+  int64_t next_request_id_ = 1;
+  std::optional<std::pair<int64_t, EncoderOptions>> queued_;
+  std::shared_ptr<CancellationToken> running_cancel_;
+  std::shared_ptr<const EncodeOutcome> last_result_;
+  QFutureWatcher<std::shared_ptr<JobResult>> watcher_;
+};
+
+}  // namespace famc::widgets

@@ -1,0 +1,66 @@
+// famc/widgets/encode_panel.h: the encoder's parameters as controls.
+//
+// A slider with a spin box for each quantisation bit count (qt 1..24, qw 1..20, qr 0..24, qr 0
+// meaning no residuals), a spin box for the cluster count (0 = chosen by the segmentation
+// threshold), a residual-mode combo box, one check box per improvement of the paper (3.1 .. 3.5)
+// and Original / Improved preset buttons. Every user change emits optionsChanged() once with the
+// full options; setOptions() updates the controls without emitting. GUI thread only.
+#pragma once
+
+#include <QWidget>
+#include <array>
+
+#include "famc/options.h"
+
+class QCheckBox;
+class QComboBox;
+class QPushButton;
+class QSlider;
+class QSpinBox;
+
+namespace famc::widgets {
+
+class EncodePanel : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit EncodePanel(QWidget* parent = nullptr);
+
+  // The options the controls show; fields without a control keep the values of the last
+  // setOptions() (the defaults of EncoderOptions at first).
+  EncoderOptions options() const;
+  // Shows `options` (values clamped to the controls' ranges); emits nothing.
+  void setOptions(const EncoderOptions& options);
+
+  QSlider* qtSlider() const { return sliders_[0]; }
+  QSlider* qwSlider() const { return sliders_[1]; }
+  QSlider* qrSlider() const { return sliders_[2]; }
+  QSpinBox* qtSpinBox() const { return spins_[0]; }
+  QSpinBox* qwSpinBox() const { return spins_[1]; }
+  QSpinBox* qrSpinBox() const { return spins_[2]; }
+  QSpinBox* clusterSpinBox() const { return clusters_; }
+  QComboBox* residualModeBox() const { return residual_mode_; }
+  // In paper order: 3.1 closest virtual edges, 3.2 neighbour inclusion, 3.3 sum-to-one weights,
+  // 3.4 one minus w0, 3.5 cross product.
+  QCheckBox* improvementBox(int index) const { return improvements_.at(index); }
+  QPushButton* originalPresetButton() const { return original_preset_; }
+  QPushButton* improvedPresetButton() const { return improved_preset_; }
+
+ signals:
+  void optionsChanged(const famc::EncoderOptions& options);
+
+ private:
+  void EmitChanged();
+
+  EncoderOptions base_;
+  bool updating_ = false;
+  std::array<QSlider*, 3> sliders_{};
+  std::array<QSpinBox*, 3> spins_{};
+  QSpinBox* clusters_ = nullptr;
+  QComboBox* residual_mode_ = nullptr;
+  std::array<QCheckBox*, 5> improvements_{};
+  QPushButton* original_preset_ = nullptr;
+  QPushButton* improved_preset_ = nullptr;
+};
+
+}  // namespace famc::widgets

@@ -1,0 +1,75 @@
+#include "famc/widgets/chunk_bar_widget.h"
+
+#include <QPainter>
+#include <numeric>
+
+namespace famc::widgets {
+
+namespace {
+constexpr int kBarHeight = 22;
+constexpr int kLegendRow = 18;
+constexpr std::array<const char*, ChunkBarWidget::kChunkCount> kNames = {
+    "header", "key frame", "partition", "virtual edges", "transforms", "weights", "residuals"};
+constexpr std::array<QRgb, ChunkBarWidget::kChunkCount> kColours = {
+    0x9e9e9e, 0x4e79a7, 0xf28e2b, 0xe15759, 0x76b7b2, 0x59a14f, 0xedc948};
+}  // namespace
+
+ChunkBarWidget::ChunkBarWidget(QWidget* parent) : QWidget(parent) {
+  setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
+}
+
+QString ChunkBarWidget::chunkName(int index) { return QString::fromLatin1(kNames.at(index)); }
+QColor ChunkBarWidget::chunkColour(int index) { return QColor(kColours.at(index)); }
+
+void ChunkBarWidget::setChunkBytes(const ChunkBytes& bytes) {
+  values_ = {bytes.header,     bytes.key_frame, bytes.partition, bytes.virtual_edges,
+             bytes.transforms, bytes.weights,   bytes.residuals};
+  const uint64_t total = bytes.total();
+  QString tip;
+  for (int i = 0; i < kChunkCount; ++i) {
+    const double share = total > 0 ? 100.0 * values_[i] / total : 0.0;
+    tip += tr("%1: %2 bytes (%3 %)\n").arg(chunkName(i)).arg(values_[i]).arg(share, 0, 'f', 1);
+  }
+  setToolTip(tip.trimmed());
+  update();
+}
+
+QRect ChunkBarWidget::BarRect() const { return QRect(0, 0, width(), kBarHeight); }
+
+QRect ChunkBarWidget::segmentRect(int index) const {
+  const uint64_t total = std::accumulate(values_.begin(), values_.end(), uint64_t{0});
+  if (total == 0 || values_.at(index) == 0) return {};
+  const QRect bar = BarRect();
+  uint64_t before = 0;
+  for (int i = 0; i < index; ++i) before += values_[i];
+  const int left = bar.left() + static_cast<int>(bar.width() * before / total);
+  const int right = bar.left() + static_cast<int>(bar.width() * (before + values_[index]) / total);
+  return QRect(left, bar.top(), std::max(1, right - left), bar.height());
+}
+
+QSize ChunkBarWidget::sizeHint() const { return QSize(360, kBarHeight + 2 * kLegendRow + 4); }
+QSize ChunkBarWidget::minimumSizeHint() const {
+  return QSize(120, kBarHeight + 2 * kLegendRow + 4);
+}
+
+void ChunkBarWidget::paintEvent(QPaintEvent*) {
+  QPainter painter(this);
+  painter.fillRect(BarRect(), palette().color(QPalette::Base));
+  for (int i = 0; i < kChunkCount; ++i) {
+    const QRect segment = segmentRect(i);
+    if (!segment.isEmpty()) painter.fillRect(segment, chunkColour(i));
+  }
+  painter.setPen(palette().color(QPalette::Mid));
+  painter.drawRect(BarRect().adjusted(0, 0, -1, -1));
+  // Legend: swatch + name, wrapped over two rows.
+  painter.setPen(palette().color(QPalette::WindowText));
+  const int column = std::max(1, width() / 4);
+  for (int i = 0; i < kChunkCount; ++i) {
+    const int x = (i % 4) * column;
+    const int y = kBarHeight + 4 + (i / 4) * kLegendRow;
+    painter.fillRect(QRect(x, y + 3, 10, 10), chunkColour(i));
+    painter.drawText(QRect(x + 14, y, column - 14, kLegendRow), Qt::AlignVCenter, chunkName(i));
+  }
+}
+
+}  // namespace famc::widgets

@@ -1,0 +1,192 @@
+#include "famc/widgets/encode_controller.h"
+
+#include <QPointer>
+#include <QThread>
+#include <QtConcurrent/QtConcurrentRun>
+#include <algorithm>
+#include <chrono>
+#include <exception>
+#include <mutex>
+
+#include "famc/decoder.h"
+#include "famc/progress.h"
+
+namespace famc::widgets {
+
+struct EncodeController::JobResult {
+  int64_t generation = 0;
+  int64_t request_id = 0;
+  StatusOr<std::shared_ptr<EncodeOutcome>> outcome = InternalError("not run");
+};
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double SecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// Forwards progress to the GUI thread at most every 40 ms or 2 %, so a chatty stage cannot
+// flood the event queue.
+class ProgressForwarder {
+ public:
+  ProgressForwarder(QPointer<EncodeController> target, double begin, double end)
+      : target_(target), begin_(begin), end_(end) {}
+
+  void operator()(double fraction, std::string_view stage) {
+    const int percent = static_cast<int>(100 * (begin_ + (end_ - begin_) * fraction));
+    const Clock::time_point now = Clock::now();
+    {
+      std::lock_guard lock(state_->mutex);
+      if (percent < state_->last_percent + 2 && now - state_->last_time < kInterval) return;
+      state_->last_percent = percent;
+      state_->last_time = now;
+    }
+    QPointer<EncodeController> target = target_;
+    const QString name = QString::fromUtf8(stage.data(), static_cast<qsizetype>(stage.size()));
+    QMetaObject::invokeMethod(
+        target.data(),
+        [target, percent, name] {
+          if (target) emit target->progressChanged(percent, name);
+        },
+        Qt::QueuedConnection);
+  }
+
+ private:
+  static constexpr auto kInterval = std::chrono::milliseconds(40);
+  struct State {
+    std::mutex mutex;
+    int last_percent = -100;
+    Clock::time_point last_time{};
+  };
+  QPointer<EncodeController> target_;
+  double begin_, end_;
+  std::shared_ptr<State> state_ = std::make_shared<State>();
+};
+
+StatusOr<std::shared_ptr<EncodeOutcome>> RunJob(Encoder& encoder, const Animation& original,
+                                                const EncoderOptions& options,
+                                                std::shared_ptr<const CancellationToken> cancel,
+                                                QPointer<EncodeController> target) {
+  auto outcome = std::make_shared<EncodeOutcome>();
+  outcome->options = options;
+  ProgressContext encode_progress{ProgressForwarder(target, 0.0, 0.8), cancel};
+  StatusOr<EncodeResult> encoded = encoder.Encode(options, encode_progress);
+  if (!encoded.ok()) return encoded.status();
+  outcome->stats = encoded->stats;
+  outcome->bytes = std::move(encoded->bytes);
+  if (cancel->cancelled()) return CancelledError("re-encode cancelled");
+
+  DecoderOptions decoder_options;
+  decoder_options.progress = {ProgressForwarder(target, 0.8, 0.9), cancel};
+  const Clock::time_point decode_start = Clock::now();
+  StatusOr<DecodedAnimation> decoded = Decode(outcome->bytes, decoder_options);
+  outcome->decode_seconds = SecondsSince(decode_start);
+  if (!decoded.ok()) return decoded.status();
+  outcome->partition = std::move(decoded->partition);
+  const VertexWeights& weights = decoded->weights;
+  outcome->own_weight.assign(static_cast<size_t>(original.vertex_count), 1.0f);
+  for (int32_t v = 0;
+       v + 1 < static_cast<int32_t>(weights.offset.size()) && v < original.vertex_count; ++v) {
+    if (weights.offset[v] < weights.offset[v + 1]) {
+      outcome->own_weight[v] = weights.weight[weights.offset[v]];
+    }
+  }
+  outcome->decoded = std::make_shared<const Animation>(std::move(decoded->animation));
+  if (cancel->cancelled()) return CancelledError("re-encode cancelled");
+
+  const Clock::time_point measure_start = Clock::now();
+  StatusOr<ErrorAnalysis> analysis =
+      AnalyzeError(original, *outcome->decoded, MeasureOptions{}, false, true);
+  outcome->measure_seconds = SecondsSince(measure_start);
+  if (!analysis.ok()) return analysis.status();
+  outcome->measures = analysis->measures;
+  outcome->maps = std::move(analysis->maps);
+  return outcome;
+}
+
+}  // namespace
+
+EncodeController::EncodeController(QObject* parent) : QObject(parent) {
+  connect(&watcher_, &QFutureWatcher<std::shared_ptr<JobResult>>::finished, this,
+          &EncodeController::OnJobFinished);
+}
+
+EncodeController::~EncodeController() {
+  cancel();
+  watcher_.waitForFinished();
+}
+
+void EncodeController::setOriginal(std::shared_ptr<const Animation> original) {
+  cancel();
+  ++generation_;
+  original_ = std::move(original);
+  encoder_ = original_ ? std::make_shared<Encoder>(original_) : nullptr;
+  last_result_.reset();
+}
+
+int64_t EncodeController::requestEncode(const EncoderOptions& options) {
+  if (!original_) return 0;
+  EncoderOptions run = options;
+  if (run.threads == 0) run.threads = std::max(1, QThread::idealThreadCount() - 1);
+  const int64_t id = next_request_id_++;
+  queued_ = std::make_pair(id, run);
+  if (watcher_.isRunning()) {
+    if (running_cancel_) running_cancel_->Cancel();  // OnJobFinished starts the queued one
+  } else {
+    StartQueued();
+  }
+  return id;
+}
+
+void EncodeController::cancel() {
+  queued_.reset();
+  if (running_cancel_) running_cancel_->Cancel();
+}
+
+bool EncodeController::isBusy() const { return watcher_.isRunning() || queued_.has_value(); }
+
+void EncodeController::StartQueued() {
+  if (!queued_ || !encoder_ || watcher_.isRunning()) return;
+  const auto [id, options] = *queued_;
+  queued_.reset();
+  running_cancel_ = std::make_shared<CancellationToken>();
+  std::shared_ptr<const CancellationToken> cancel = running_cancel_;
+  std::shared_ptr<Encoder> encoder = encoder_;
+  std::shared_ptr<const Animation> original = original_;
+  QPointer<EncodeController> self = this;
+  const int64_t generation = generation_;
+  emit encodeStarted(id);
+  watcher_.setFuture(QtConcurrent::run([=]() {
+    auto result = std::make_shared<JobResult>();
+    result->generation = generation;
+    result->request_id = id;
+    try {
+      result->outcome = RunJob(*encoder, *original, options, cancel, self);
+    } catch (const std::exception& e) {
+      result->outcome = InternalError(std::string("re-encode failed: ") + e.what());
+    } catch (...) {
+      result->outcome = InternalError("re-encode failed with an unknown exception");
+    }
+    return result;
+  }));
+}
+
+void EncodeController::OnJobFinished() {
+  running_cancel_.reset();
+  std::shared_ptr<JobResult> result = watcher_.result();
+  if (result->generation == generation_) {
+    if (result->outcome.ok()) {
+      result->outcome.value()->request_id = result->request_id;
+      last_result_ = std::move(result->outcome).value();
+      emit resultReady(result->request_id);
+    } else if (result->outcome.status().code() != StatusCode::kCancelled) {
+      emit encodeFailed(result->request_id,
+                        QString::fromStdString(result->outcome.status().ToString()));
+    }
+  }
+  StartQueued();
+}
+
+}  // namespace famc::widgets

@@ -1,0 +1,140 @@
+#include "famc/widgets/encode_panel.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QPushButton>
+#include <QSignalBlocker>
+#include <QSlider>
+#include <QSpinBox>
+#include <QVBoxLayout>
+
+namespace famc::widgets {
+
+namespace {
+
+struct BitControl {
+  const char* label;
+  const char* name;
+  int minimum, maximum;
+};
+constexpr std::array<BitControl, 3> kBitControls = {{
+    {"Transforms qt", "qt", 1, 24},
+    {"Weights qw", "qw", 1, 20},
+    {"Residuals qr", "qr", 0, 24},
+}};
+
+constexpr std::array<const char*, 5> kImprovementLabels = {
+    "3.1 Closest virtual edges", "3.2 Neighbour inclusion", "3.3 Sum-to-one weights",
+    "3.4 Store 1 - w0", "3.5 Cross-product prediction"};
+
+std::array<bool*, 5> ImprovementFields(Improvements& i) {
+  return {&i.closest_virtual_edges, &i.neighbour_inclusion, &i.sum_to_one_weights, &i.one_minus_w0,
+          &i.cross_product};
+}
+
+}  // namespace
+
+EncodePanel::EncodePanel(QWidget* parent) : QWidget(parent) {
+  auto* layout = new QVBoxLayout(this);
+  auto* quantisation = new QGroupBox(tr("Quantisation (bits)"), this);
+  auto* form = new QFormLayout(quantisation);
+  for (size_t i = 0; i < kBitControls.size(); ++i) {
+    const BitControl& control = kBitControls[i];
+    sliders_[i] = new QSlider(Qt::Horizontal, quantisation);
+    spins_[i] = new QSpinBox(quantisation);
+    sliders_[i]->setObjectName(QString(control.name) + "Slider");
+    spins_[i]->setObjectName(QString(control.name) + "SpinBox");
+    sliders_[i]->setRange(control.minimum, control.maximum);
+    spins_[i]->setRange(control.minimum, control.maximum);
+    if (i == 2) spins_[i]->setSpecialValueText(tr("off"));
+    auto* row = new QHBoxLayout;
+    row->addWidget(sliders_[i], 1);
+    row->addWidget(spins_[i]);
+    form->addRow(tr(control.label), row);
+    connect(sliders_[i], &QSlider::valueChanged, spins_[i], &QSpinBox::setValue);
+    connect(spins_[i], &QSpinBox::valueChanged, sliders_[i], &QSlider::setValue);
+    connect(spins_[i], &QSpinBox::valueChanged, this, &EncodePanel::EmitChanged);
+  }
+  clusters_ = new QSpinBox(quantisation);
+  clusters_->setObjectName("clusterSpinBox");
+  clusters_->setRange(0, 100000);
+  clusters_->setSpecialValueText(tr("auto (threshold)"));
+  form->addRow(tr("Clusters"), clusters_);
+  connect(clusters_, &QSpinBox::valueChanged, this, &EncodePanel::EmitChanged);
+  residual_mode_ = new QComboBox(quantisation);
+  residual_mode_->setObjectName("residualModeBox");
+  residual_mode_->addItem(tr("DCT along time"), static_cast<int>(ResidualMode::kDct));
+  residual_mode_->addItem(tr("Temporal DPCM"), static_cast<int>(ResidualMode::kTemporal));
+  form->addRow(tr("Residual mode"), residual_mode_);
+  connect(residual_mode_, &QComboBox::currentIndexChanged, this, &EncodePanel::EmitChanged);
+  layout->addWidget(quantisation);
+
+  auto* improvements = new QGroupBox(tr("Improvements (Petřík && Váša)"), this);
+  auto* list = new QVBoxLayout(improvements);
+  for (size_t i = 0; i < improvements_.size(); ++i) {
+    improvements_[i] = new QCheckBox(tr(kImprovementLabels[i]), improvements);
+    improvements_[i]->setObjectName(QString("improvement%1Box").arg(i + 1));
+    list->addWidget(improvements_[i]);
+    connect(improvements_[i], &QCheckBox::toggled, this, &EncodePanel::EmitChanged);
+  }
+  auto* presets = new QHBoxLayout;
+  original_preset_ = new QPushButton(tr("Original FAMC"), improvements);
+  improved_preset_ = new QPushButton(tr("Improved"), improvements);
+  original_preset_->setObjectName("originalPresetButton");
+  improved_preset_->setObjectName("improvedPresetButton");
+  presets->addWidget(original_preset_);
+  presets->addWidget(improved_preset_);
+  list->addLayout(presets);
+  layout->addWidget(improvements);
+  layout->addStretch(1);
+
+  auto apply_preset = [this](Improvements preset) {
+    EncoderOptions next = options();
+    if (next.improvements == preset) return;
+    next.improvements = preset;
+    setOptions(next);
+    emit optionsChanged(options());
+  };
+  connect(original_preset_, &QPushButton::clicked, this,
+          [apply_preset] { apply_preset(Improvements::None()); });
+  connect(improved_preset_, &QPushButton::clicked, this,
+          [apply_preset] { apply_preset(Improvements::All()); });
+  setOptions(EncoderOptions{});
+}
+
+EncoderOptions EncodePanel::options() const {
+  EncoderOptions result = base_;
+  result.qt = spins_[0]->value();
+  result.qw = spins_[1]->value();
+  result.qr = spins_[2]->value();
+  result.target_clusters = clusters_->value();
+  result.residual_mode = static_cast<ResidualMode>(residual_mode_->currentData().toInt());
+  std::array<bool*, 5> fields = ImprovementFields(result.improvements);
+  for (size_t i = 0; i < fields.size(); ++i) *fields[i] = improvements_[i]->isChecked();
+  return result;
+}
+
+void EncodePanel::setOptions(const EncoderOptions& options) {
+  updating_ = true;
+  base_ = options;
+  const std::array<int, 3> bits = {options.qt, options.qw, options.qr};
+  for (size_t i = 0; i < bits.size(); ++i) {
+    spins_[i]->setValue(bits[i]);  // the slider follows through the connection
+  }
+  clusters_->setValue(options.target_clusters);
+  residual_mode_->setCurrentIndex(
+      std::max(0, residual_mode_->findData(static_cast<int>(options.residual_mode))));
+  Improvements improvements = options.improvements;
+  std::array<bool*, 5> fields = ImprovementFields(improvements);
+  for (size_t i = 0; i < fields.size(); ++i) improvements_[i]->setChecked(*fields[i]);
+  updating_ = false;
+}
+
+void EncodePanel::EmitChanged() {
+  if (!updating_) emit optionsChanged(options());
+}
+
+}  // namespace famc::widgets

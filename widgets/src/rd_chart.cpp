@@ -1,0 +1,209 @@
+#include "famc/widgets/rd_chart.h"
+
+#include <QChart>
+#include <QChartView>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineSeries>
+#include <QPushButton>
+#include <QScatterSeries>
+#include <QVBoxLayout>
+#include <QValueAxis>
+#include <QtConcurrent/QtConcurrentRun>
+#include <algorithm>
+#include <exception>
+
+#include "famc/encoder.h"
+#include "famc/progress.h"
+
+namespace famc::widgets {
+
+struct RdChart::Fronts {
+  int64_t generation = 0;
+  Status status = Status::Ok();
+  std::vector<RdPoint> current;
+  std::vector<RdPoint> original;
+};
+
+namespace {
+
+// A small grid: a few cluster counts, qr 4..12 step 2, qt = qr + 2, the current qw.
+RdSweepOptions SmallSweep(const EncoderOptions& base, int32_t vertex_count) {
+  RdSweepOptions sweep;
+  sweep.base = base;
+  if (base.target_clusters > 0) {
+    sweep.cluster_counts = {base.target_clusters};
+  } else {
+    const std::vector<int32_t> all = DefaultClusterCounts(vertex_count);
+    for (size_t i = 0; i < all.size(); i += std::max<size_t>(1, all.size() / 3)) {
+      sweep.cluster_counts.push_back(all[i]);
+    }
+  }
+  sweep.qr_values = {4, 6, 8, 10, 12};
+  sweep.qt_offsets = {2};
+  sweep.qw_values = {base.qw};
+  sweep.measure_sted = false;
+  return sweep;
+}
+
+void Fill(QLineSeries* series, const std::vector<RdPoint>& front) {
+  QList<QPointF> points;
+  for (const RdPoint& p : front) points.append(QPointF(p.bpfv_no_key, p.kg));
+  series->replace(points);
+}
+
+}  // namespace
+
+RdChart::RdChart(QWidget* parent) : QWidget(parent) {
+  chart_ = new QChart;
+  current_front_ = new QLineSeries(chart_);
+  current_front_->setName(tr("Pareto front, current improvements"));
+  original_front_ = new QLineSeries(chart_);
+  original_front_->setName(tr("Pareto front, original FAMC"));
+  current_point_ = new QScatterSeries(chart_);
+  current_point_->setName(tr("Current encode"));
+  current_point_->setMarkerSize(11);
+  for (QXYSeries* series :
+       {static_cast<QXYSeries*>(current_front_), static_cast<QXYSeries*>(original_front_),
+        static_cast<QXYSeries*>(current_point_)}) {
+    series->setPointsVisible(true);
+    chart_->addSeries(series);
+  }
+  rate_axis_ = new QValueAxis(chart_);
+  rate_axis_->setTitleText(tr("bpfv (key frame not counted)"));
+  kg_axis_ = new QValueAxis(chart_);
+  kg_axis_->setTitleText(tr("KG (%)"));
+  chart_->addAxis(rate_axis_, Qt::AlignBottom);
+  chart_->addAxis(kg_axis_, Qt::AlignLeft);
+  for (QAbstractSeries* series : chart_->series()) {
+    series->attachAxis(rate_axis_);
+    series->attachAxis(kg_axis_);
+  }
+  view_ = new QChartView(chart_, this);
+  view_->setRenderHint(QPainter::Antialiasing);
+  view_->setMinimumSize(320, 240);
+  compute_button_ = new QPushButton(tr("Compute RD curves"), this);
+  compute_button_->setObjectName("computeRdButton");
+  status_ = new QLabel(this);
+  status_->setObjectName("rdStatusLabel");
+  auto* row = new QHBoxLayout;
+  row->addWidget(compute_button_);
+  row->addWidget(status_, 1);
+  auto* layout = new QVBoxLayout(this);
+  layout->addWidget(view_, 1);
+  layout->addLayout(row);
+  connect(compute_button_, &QPushButton::clicked, this, &RdChart::computeRequested);
+  connect(&watcher_, &QFutureWatcher<std::shared_ptr<Fronts>>::finished, this,
+          &RdChart::OnFinished);
+}
+
+RdChart::~RdChart() {
+  if (cancel_) cancel_->Cancel();
+  watcher_.waitForFinished();
+}
+
+void RdChart::setOriginal(std::shared_ptr<const Animation> original) {
+  if (cancel_) cancel_->Cancel();
+  pending_.reset();
+  ++generation_;
+  original_ = std::move(original);
+  current_front_->clear();
+  original_front_->clear();
+  current_point_->clear();
+  status_->clear();
+}
+
+bool RdChart::isComputing() const { return watcher_.isRunning() || pending_.has_value(); }
+
+bool RdChart::compute(const EncoderOptions& current) {
+  if (!original_) return false;
+  pending_ = current;
+  status_->setText(tr("Computing..."));
+  if (watcher_.isRunning()) {
+    cancel_->Cancel();  // OnFinished starts the pending sweep
+  } else {
+    StartPending();
+  }
+  return true;
+}
+
+void RdChart::StartPending() {
+  if (!pending_ || !original_) return;
+  const EncoderOptions current = *pending_;
+  pending_.reset();
+  cancel_ = std::make_shared<CancellationToken>();
+  ProgressContext progress;
+  progress.cancel = cancel_;
+  std::shared_ptr<const Animation> original = original_;
+  const int64_t generation = generation_;
+  watcher_.setFuture(QtConcurrent::run([original, current, progress, generation]() {
+    auto fronts = std::make_shared<Fronts>();
+    fronts->generation = generation;
+    try {
+      EncoderOptions improved = current;
+      EncoderOptions baseline = current;
+      baseline.improvements = Improvements::None();
+      Encoder encoder(original);
+      StatusOr<RdSweepResult> a =
+          RunRdSweep(encoder, SmallSweep(improved, original->vertex_count), progress);
+      if (!a.ok()) {
+        fronts->status = a.status();
+        return fronts;
+      }
+      StatusOr<RdSweepResult> b =
+          RunRdSweep(encoder, SmallSweep(baseline, original->vertex_count), progress);
+      if (!b.ok()) {
+        fronts->status = b.status();
+        return fronts;
+      }
+      fronts->current = std::move(a->front);
+      fronts->original = std::move(b->front);
+    } catch (const std::exception& e) {
+      fronts->status = InternalError(std::string("RD sweep failed: ") + e.what());
+    }
+    return fronts;
+  }));
+}
+
+void RdChart::setCurrentPoint(double bpfv_no_key, double kg) {
+  current_point_->replace(QList<QPointF>{QPointF(bpfv_no_key, kg)});
+  FitAxes();
+}
+
+void RdChart::OnFinished() {
+  std::shared_ptr<Fronts> fronts = watcher_.result();
+  if (pending_) {
+    StartPending();
+    return;
+  }
+  if (fronts->generation != generation_) return;
+  if (!fronts->status.ok()) {
+    if (fronts->status.code() == StatusCode::kCancelled) return;
+    const QString message = QString::fromStdString(fronts->status.ToString());
+    status_->setText(message);
+    emit failed(message);
+    return;
+  }
+  Fill(current_front_, fronts->current);
+  Fill(original_front_, fronts->original);
+  FitAxes();
+  status_->setText(
+      tr("%1 + %2 Pareto points").arg(fronts->current.size()).arg(fronts->original.size()));
+  emit computed();
+}
+
+void RdChart::FitAxes() {
+  double max_rate = 0.1, max_kg = 0.1;
+  for (QXYSeries* series :
+       {static_cast<QXYSeries*>(current_front_), static_cast<QXYSeries*>(original_front_),
+        static_cast<QXYSeries*>(current_point_)}) {
+    for (const QPointF& p : series->points()) {
+      max_rate = std::max(max_rate, p.x());
+      max_kg = std::max(max_kg, p.y());
+    }
+  }
+  rate_axis_->setRange(0, max_rate * 1.05);
+  kg_axis_->setRange(0, max_kg * 1.05);
+}
+
+}  // namespace famc::widgets

@@ -1,0 +1,117 @@
+#include "famc/widgets/screenshot_export.h"
+
+#include <vtkCamera.h>
+#include <QBuffer>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QPainter>
+#include <QSaveFile>
+
+#include "famc/widgets/vtk_view_widget.h"
+
+namespace famc::widgets {
+
+namespace {
+
+QJsonArray Vector(const double* v) { return QJsonArray{v[0], v[1], v[2]}; }
+
+Status WriteAtomically(const QString& path, const QByteArray& bytes) {
+  QSaveFile file(path);
+  if (!file.open(QIODevice::WriteOnly)) {
+    return InternalError("cannot write " + path.toStdString() + ": " +
+                         file.errorString().toStdString());
+  }
+  if (file.write(bytes) != bytes.size() || !file.commit()) {
+    return InternalError("cannot write " + path.toStdString() + ": " +
+                         file.errorString().toStdString());
+  }
+  return Status::Ok();
+}
+
+}  // namespace
+
+StatusOr<ScreenshotViews> ParseScreenshotViews(const QString& text) {
+  if (text == "original") return ScreenshotViews::kOriginal;
+  if (text == "decoded") return ScreenshotViews::kDecoded;
+  if (text == "both") return ScreenshotViews::kBoth;
+  return InvalidArgumentError("screenshot views must be original, decoded or both, not '" +
+                              text.toStdString() + "'");
+}
+
+QString ScreenshotViewsName(ScreenshotViews views) {
+  switch (views) {
+    case ScreenshotViews::kOriginal:
+      return "original";
+    case ScreenshotViews::kDecoded:
+      return "decoded";
+    case ScreenshotViews::kBoth:
+      break;
+  }
+  return "both";
+}
+
+StatusOr<QImage> RenderViewAtScale(VtkViewWidget& view, int scale) {
+  if (scale != 1 && scale != 2 && scale != 4) {
+    return InvalidArgumentError("screenshot scale must be 1, 2 or 4, not " + std::to_string(scale));
+  }
+  if (scale == 1) return view.screenshot();
+  // grabFramebuffer renders at the widget's current size: enlarge it for this one render. The
+  // layout puts it back at the next event-loop pass; restore it at once anyway.
+  const QSize size = view.size();
+  const QSize minimum = view.minimumSize();
+  const QSize maximum = view.maximumSize();
+  view.setMinimumSize(0, 0);
+  view.setMaximumSize(QWIDGETSIZE_MAX, QWIDGETSIZE_MAX);
+  view.resize(size * scale);
+  QImage image = view.screenshot();
+  view.resize(size);
+  view.setMinimumSize(minimum);
+  view.setMaximumSize(maximum);
+  view.requestRender();
+  if (image.size() != size * scale * view.devicePixelRatio()) {
+    return InternalError("the view could not be rendered at " + std::to_string(scale) + "x");
+  }
+  return image;
+}
+
+QImage ComposeSideBySide(const QImage& left, const QImage& right, int gap, QColor gap_colour) {
+  const int height = std::max(left.height(), right.height());
+  QImage image(left.width() + gap + right.width(), height, QImage::Format_RGBA8888);
+  image.fill(gap_colour);
+  QPainter painter(&image);
+  painter.drawImage(0, (height - left.height()) / 2, left);
+  painter.drawImage(left.width() + gap, (height - right.height()) / 2, right);
+  return image;
+}
+
+QString SidecarPath(const QString& png_path) {
+  const QFileInfo info(png_path);
+  const QString suffix = info.suffix();
+  if (suffix.isEmpty()) return png_path + ".json";
+  return png_path.left(png_path.size() - suffix.size()) + "json";
+}
+
+Status SaveScreenshot(const QImage& image, const QJsonObject& sidecar, const QString& png_path) {
+  if (image.isNull()) return InvalidArgumentError("no image to save to " + png_path.toStdString());
+  QByteArray png;
+  QBuffer buffer(&png);
+  buffer.open(QIODevice::WriteOnly);
+  if (!image.save(&buffer, "PNG")) {
+    return InternalError("cannot encode the screenshot as PNG for " + png_path.toStdString());
+  }
+  FAMC_RETURN_IF_ERROR(WriteAtomically(png_path, png));
+  return WriteAtomically(SidecarPath(png_path),
+                         QJsonDocument(sidecar).toJson(QJsonDocument::Indented));
+}
+
+QJsonObject CameraToJson(vtkCamera* camera) {
+  if (camera == nullptr) return {};
+  return QJsonObject{{"position", Vector(camera->GetPosition())},
+                     {"focal_point", Vector(camera->GetFocalPoint())},
+                     {"view_up", Vector(camera->GetViewUp())},
+                     {"view_angle_deg", camera->GetViewAngle()},
+                     {"parallel_projection", camera->GetParallelProjection() != 0}};
+}
+
+}  // namespace famc::widgets
