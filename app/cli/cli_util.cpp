@@ -39,7 +39,8 @@ void ProgressBar::Finish() {
   drawn_ = false;
 }
 
-StatusOr<Animation> ReadInput(const std::string& path, const std::string& mesh, bool show_progress) {
+StatusOr<Animation> ReadInput(const std::string& path, const std::string& mesh,
+                              bool show_progress) {
   ReadOptions ro;
   ro.mesh_path = mesh;
   ProgressBar bar(show_progress);
@@ -58,19 +59,24 @@ void EncoderFlags::Add(CLI::App* app) {
                   "segmentation stops when the cheapest collapse's relative RMS cost exceeds this")
       ->capture_default_str();
   app->add_option("--clusters", o.target_clusters, "target cluster count (overrides --threshold)");
-  app->add_option("--segment", o.segment_frames, "frames per independently decodable segment (0 = all)");
+  app->add_option("--segment", o.segment_frames,
+                  "frames per independently decodable segment (0 = all)");
   app->add_option("--key-bits", o.key_position_bits, "Draco position bits of the key frame")
       ->capture_default_str();
-  app->add_option("--mode", mode, "original | improved (the five improvements)")->capture_default_str();
-  app->add_option("--improvements", improvements,
-                  "subset: virtual-edges,neighbour-inclusion,renormalise,one-minus-w0,cross-product");
+  app->add_option("--mode", mode, "original | improved (the five improvements)")
+      ->capture_default_str();
+  app->add_option(
+      "--improvements", improvements,
+      "subset: virtual-edges,neighbour-inclusion,renormalise,one-minus-w0,cross-product");
   app->add_option("--residual-mode", residual_mode, "dct | temporal")->capture_default_str();
   app->add_option("--dct-block", o.dct_block, "frames per DCT block")->capture_default_str();
-  app->add_option("--basis", basis, "control points: centroid (centroid + RMS radius) | origin (paper)")
+  app->add_option("--basis", basis,
+                  "control points: centroid (centroid + RMS radius) | origin (paper)")
       ->capture_default_str();
   app->add_option("--cross-scale", cross_scale, "cross-product normalisation: radius | geometric")
       ->capture_default_str();
-  app->add_option("--seed", o.seed, "seed of random virtual edges and tie-breaking")->capture_default_str();
+  app->add_option("--seed", o.seed, "seed of random virtual edges and tie-breaking")
+      ->capture_default_str();
   app->add_option("--threads", o.threads, "worker threads (0 = all cores)")->capture_default_str();
 }
 
@@ -80,24 +86,34 @@ Status EncoderFlags::Resolve() {
   FAMC_ASSIGN_OR_RETURN(options.improvements,
                         ParseImprovements(improvements.empty() ? mode : improvements));
   FAMC_ASSIGN_OR_RETURN(options.residual_mode, ParseResidualMode(residual_mode));
-  if (basis == "centroid") options.basis = ControlPointBasis::kCentroidRadius;
-  else if (basis == "origin") options.basis = ControlPointBasis::kOriginAxes;
-  else return InvalidArgumentError("--basis must be centroid or origin");
-  if (cross_scale == "radius") options.cross_product_scale = CrossProductScale::kRadius;
-  else if (cross_scale == "geometric") options.cross_product_scale = CrossProductScale::kGeometricMean;
-  else return InvalidArgumentError("--cross-scale must be radius or geometric");
+  if (basis == "centroid")
+    options.basis = ControlPointBasis::kCentroidRadius;
+  else if (basis == "origin")
+    options.basis = ControlPointBasis::kOriginAxes;
+  else
+    return InvalidArgumentError("--basis must be centroid or origin");
+  if (cross_scale == "radius")
+    options.cross_product_scale = CrossProductScale::kRadius;
+  else if (cross_scale == "geometric")
+    options.cross_product_scale = CrossProductScale::kGeometricMean;
+  else
+    return InvalidArgumentError("--cross-scale must be radius or geometric");
   return options.Validate();
 }
 
 nlohmann::json ChunkBytesJson(const ChunkBytes& b) {
-  return {{"header", b.header},       {"key_frame", b.key_frame},   {"partition", b.partition},
-          {"virtual_edges", b.virtual_edges}, {"transforms", b.transforms}, {"weights", b.weights},
+  return {{"header", b.header},         {"key_frame", b.key_frame},
+          {"partition", b.partition},   {"virtual_edges", b.virtual_edges},
+          {"transforms", b.transforms}, {"weights", b.weights},
           {"residuals", b.residuals}};
 }
 
 nlohmann::json StatsJson(const EncodeStats& s) {
-  return {{"bytes", s.bytes},       {"bpfv", s.bpfv},         {"bpfv_no_key", s.bpfv_no_key},
-          {"bytes_per_chunk", ChunkBytesJson(s.chunk_bytes)}, {"clusters", s.clusters},
+  return {{"bytes", s.bytes},
+          {"bpfv", s.bpfv},
+          {"bpfv_no_key", s.bpfv_no_key},
+          {"bytes_per_chunk", ChunkBytesJson(s.chunk_bytes)},
+          {"clusters", s.clusters},
           {"encode_s", s.seconds}};
 }
 
@@ -114,8 +130,12 @@ nlohmann::json OptionsJson(const EncoderOptions& o) {
 }
 
 nlohmann::json RdPointJson(const RdPoint& p) {
-  nlohmann::json j = {{"bpfv", p.bpfv},   {"bpfv_no_key", p.bpfv_no_key}, {"kg", p.kg},
-                      {"bytes", p.bytes}, {"clusters", p.clusters},       {"encode_s", p.encode_seconds},
+  nlohmann::json j = {{"bpfv", p.bpfv},
+                      {"bpfv_no_key", p.bpfv_no_key},
+                      {"kg", p.kg},
+                      {"bytes", p.bytes},
+                      {"clusters", p.clusters},
+                      {"encode_s", p.encode_seconds},
                       {"params", OptionsJson(p.options)}};
   if (p.sted >= 0) {
     j["sted"] = p.sted;

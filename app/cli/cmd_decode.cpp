@@ -19,7 +19,8 @@ int RunDecode(DecodeArgs& a) {
   namespace fs = std::filesystem;
   std::error_code ec;
   if (fs::exists(a.output, ec) && fs::equivalent(a.input, a.output, ec))
-    return Fail(InvalidArgumentError("refusing to write the decoded animation over its input " + a.input));
+    return Fail(
+        InvalidArgumentError("refusing to write the decoded animation over its input " + a.input));
   auto bytes = ReadFileBytes(a.input);
   if (!bytes.ok()) return Fail(bytes.status());
   ProgressBar bar(!a.quiet);
@@ -46,14 +47,16 @@ int RunDecode(DecodeArgs& a) {
   return 0;
 }
 
-Registrar kRegistrar("decode", "decode a .famc stream to mesh frames or a point cache", [](CLI::App* sub) {
-  auto a = std::make_shared<DecodeArgs>();
-  sub->add_option("input", a->input, ".famc file")->required();
-  sub->add_option("-o,--output", a->output, "output folder (obj/off/ply) or .pc2 file")->required();
-  sub->add_option("--format", a->format, "obj | off | ply | pc2")->capture_default_str();
-  sub->add_flag("-q,--quiet", a->quiet, "no progress bar");
-  return [a] { return RunDecode(*a); };
-});
+Registrar kRegistrar(
+    "decode", "decode a .famc stream to mesh frames or a point cache", [](CLI::App* sub) {
+      auto a = std::make_shared<DecodeArgs>();
+      sub->add_option("input", a->input, ".famc file")->required();
+      sub->add_option("-o,--output", a->output, "output folder (obj/off/ply) or .pc2 file")
+          ->required();
+      sub->add_option("--format", a->format, "obj | off | ply | pc2")->capture_default_str();
+      sub->add_flag("-q,--quiet", a->quiet, "no progress bar");
+      return [a] { return RunDecode(*a); };
+    });
 
 }  // namespace
 }  // namespace famc::cli

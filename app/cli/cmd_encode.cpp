@@ -35,7 +35,8 @@ int RunEncode(EncodeArgs& a) {
     if (!chosen.ok()) return Fail(chosen.status());
     used = chosen->best.options;
     enc = std::move(chosen->encoded);
-    enc->stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    enc->stats.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   } else {
     enc = EncodeAnimation(*anim, a.flags.options, bar.context());
   }
@@ -51,8 +52,8 @@ int RunEncode(EncodeArgs& a) {
     std::printf("%s\n", j.dump(2).c_str());
   } else {
     std::printf("%s: %llu bytes, %.4f bpfv (%.4f without key frame), %d clusters, %.2f s\n",
-                a.output.c_str(), static_cast<unsigned long long>(st.bytes), st.bpfv, st.bpfv_no_key,
-                st.clusters, st.seconds);
+                a.output.c_str(), static_cast<unsigned long long>(st.bytes), st.bpfv,
+                st.bpfv_no_key, st.clusters, st.seconds);
     if (a.target_bpfv > 0)
       std::printf("chosen for <= %.4f bpfv: qt %d, qw %d, qr %d, %d clusters, %s residuals\n",
                   a.target_bpfv, used.qt, used.qw, used.qr, used.target_clusters,

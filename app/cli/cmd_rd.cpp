@@ -29,7 +29,8 @@ int RunRd(RdArgs& a) {
   if (a.points > 0) {
     // N residual levels spread over 4..14 bits.
     for (int i = 0; i < a.points; ++i)
-      so.qr_values.push_back(a.points == 1 ? 9 : 4 + (10 * i + (a.points - 1) / 2) / (a.points - 1));
+      so.qr_values.push_back(a.points == 1 ? 9
+                                           : 4 + (10 * i + (a.points - 1) / 2) / (a.points - 1));
   }
   ProgressBar bar(!a.quiet);
   auto result = RunRdSweep(encoder, so, bar.context());
@@ -39,7 +40,8 @@ int RunRd(RdArgs& a) {
   if (a.json) {
     nlohmann::json j = nlohmann::json::array();
     for (const RdPoint& p : pts) j.push_back(RdPointJson(p));
-    nlohmann::json out = {{"input", a.input}, {"improvements", ImprovementsToString(so.base.improvements)},
+    nlohmann::json out = {{"input", a.input},
+                          {"improvements", ImprovementsToString(so.base.improvements)},
                           {a.all ? "points" : "front", j}};
     std::printf("%s\n", out.dump(2).c_str());
     return 0;
@@ -52,20 +54,21 @@ int RunRd(RdArgs& a) {
   return 0;
 }
 
-Registrar kRegistrar("rd", "rate-distortion sweep: Pareto front of (bpfv without key frame, KG)",
-                     [](CLI::App* sub) {
-  auto a = std::make_shared<RdArgs>();
-  sub->add_option("input", a->input, "animation input")->required();
-  sub->add_option("--mesh", a->mesh, "connectivity for .pc2/.mdd input");
-  sub->add_flag("--json", a->json, "print JSON");
-  sub->add_option("--points", a->points, "number of residual levels swept (default 9 + no residuals)");
-  sub->add_option("--cluster-counts", a->clusters, "cluster counts swept (default 8, 24, 64)");
-  sub->add_flag("--all", a->all, "print every point, not only the Pareto front");
-  sub->add_flag("--no-sted", a->no_sted, "skip STED (faster)");
-  sub->add_flag("-q,--quiet", a->quiet, "no progress bar");
-  a->flags.Add(sub);
-  return [a] { return RunRd(*a); };
-});
+Registrar kRegistrar(
+    "rd", "rate-distortion sweep: Pareto front of (bpfv without key frame, KG)", [](CLI::App* sub) {
+      auto a = std::make_shared<RdArgs>();
+      sub->add_option("input", a->input, "animation input")->required();
+      sub->add_option("--mesh", a->mesh, "connectivity for .pc2/.mdd input");
+      sub->add_flag("--json", a->json, "print JSON");
+      sub->add_option("--points", a->points,
+                      "number of residual levels swept (default 9 + no residuals)");
+      sub->add_option("--cluster-counts", a->clusters, "cluster counts swept (default 8, 24, 64)");
+      sub->add_flag("--all", a->all, "print every point, not only the Pareto front");
+      sub->add_flag("--no-sted", a->no_sted, "skip STED (faster)");
+      sub->add_flag("-q,--quiet", a->quiet, "no progress bar");
+      a->flags.Add(sub);
+      return [a] { return RunRd(*a); };
+    });
 
 }  // namespace
 }  // namespace famc::cli

@@ -13,7 +13,8 @@ std::vector<CommandInfo>& Registry() {
 }  // namespace famc::cli
 
 int main(int argc, char** argv) {
-  CLI::App app{"famc: compress and evaluate 3D animations (MPEG-4 FAMC with Petrik-Vasa improvements)"};
+  CLI::App app{
+      "famc: compress and evaluate 3D animations (MPEG-4 FAMC with Petrik-Vasa improvements)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "famc 0.1.0");
   auto& registry = famc::cli::Registry();

@@ -17,10 +17,10 @@
 namespace {
 
 constexpr int kFrames = 60;
-constexpr int kRings = 64;        // along the tube
-constexpr int kSegments = 28;     // around the tube
+constexpr int kRings = 64;     // along the tube
+constexpr int kSegments = 28;  // around the tube
 constexpr int kBones = 4;
-constexpr double kLength = 4.0;   // tube length, bones of length 1
+constexpr double kLength = 4.0;  // tube length, bones of length 1
 constexpr double kRadius = 0.22;
 constexpr int kBallStacks = 18;
 constexpr int kBallSlices = 24;
@@ -41,8 +41,8 @@ struct Rigid {
     Rigid out;
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j)
-        out.r[i * 3 + j] = r[i * 3] * local.r[j] + r[i * 3 + 1] * local.r[3 + j] +
-                           r[i * 3 + 2] * local.r[6 + j];
+        out.r[i * 3 + j] =
+            r[i * 3] * local.r[j] + r[i * 3 + 1] * local.r[3 + j] + r[i * 3 + 2] * local.r[6 + j];
     out.t = Apply(local.t);
     return out;
   }
@@ -82,7 +82,7 @@ double BoneWeight(int b, double x) {
     s = std::clamp((s + 0.25) / 0.5, 0.0, 1.0);
     return s * s * (3 - 2 * s);
   };
-  const double lower = b == 0 ? 1.0 : smooth(x - b);            // enters at joint b
+  const double lower = b == 0 ? 1.0 : smooth(x - b);                       // enters at joint b
   const double upper = b == kBones - 1 ? 1.0 : 1.0 - smooth(x - (b + 1));  // leaves at joint b+1
   return lower * upper;
 }
@@ -128,12 +128,15 @@ int main(int argc, char** argv) {
     for (int j = 0; j < kBallSlices; ++j) {
       const double phi = 2 * std::numbers::pi * j / kBallSlices;
       rest.push_back({kBallRadius * std::sin(theta) * std::cos(phi),
-                      kBallRadius * std::sin(theta) * std::sin(phi), kBallRadius * std::cos(theta)});
+                      kBallRadius * std::sin(theta) * std::sin(phi),
+                      kBallRadius * std::cos(theta)});
     }
   }
   const int south = static_cast<int>(rest.size());
   rest.push_back({0, 0, -kBallRadius});
-  auto band = [&](int s, int j) { return ball_first + 1 + (s - 1) * kBallSlices + (j % kBallSlices); };
+  auto band = [&](int s, int j) {
+    return ball_first + 1 + (s - 1) * kBallSlices + (j % kBallSlices);
+  };
   for (int j = 0; j < kBallSlices; ++j) tris.push_back({ball_first, band(1, j), band(1, j + 1)});
   for (int s = 1; s + 1 < kBallStacks; ++s)
     for (int j = 0; j < kBallSlices; ++j) {
@@ -170,7 +173,8 @@ int main(int argc, char** argv) {
     const Vec3 tip = bones[kBones - 1].Apply({kLength, 0, 0});
     const double phase = std::fmod(t * 1.25, 1.0);
     const double hop = 4 * phase * (1 - phase);  // 0 at landing, 1 at the top
-    const double squash = 1.0 - 0.25 * std::exp(-40 * phase * phase) - 0.25 * std::exp(-40 * (1 - phase) * (1 - phase));
+    const double squash = 1.0 - 0.25 * std::exp(-40 * phase * phase) -
+                          0.25 * std::exp(-40 * (1 - phase) * (1 - phase));
     const double spin = 2 * std::numbers::pi * t * 0.4;
     for (int v = ball_first; v < anim.vertex_count; ++v) {
       const Vec3& r = rest[v];

@@ -12,9 +12,9 @@ Status Animation::Validate() const {
     return InvalidArgumentError("negative vertex or frame count");
   const size_t expected = static_cast<size_t>(frame_count) * vertex_count * 3;
   if (positions.size() != expected)
-    return InvalidArgumentError("positions hold " + std::to_string(positions.size()) +
-                                " floats, expected frames x vertices x 3 = " +
-                                std::to_string(expected));
+    return InvalidArgumentError(
+        "positions hold " + std::to_string(positions.size()) +
+        " floats, expected frames x vertices x 3 = " + std::to_string(expected));
   if (!frame_names.empty() && frame_names.size() != static_cast<size_t>(frame_count))
     return InvalidArgumentError("frame_names has " + std::to_string(frame_names.size()) +
                                 " entries for " + std::to_string(frame_count) + " frames");
@@ -98,7 +98,8 @@ Animation SubAnimation(const Animation& a, int32_t first, int32_t count) {
   out.frame_rate = a.frame_rate;
   out.name = a.name;
   const size_t per = static_cast<size_t>(a.vertex_count) * 3;
-  out.positions.assign(a.positions.begin() + first * per, a.positions.begin() + (first + count) * per);
+  out.positions.assign(a.positions.begin() + first * per,
+                       a.positions.begin() + (first + count) * per);
   if (!a.frame_names.empty())
     out.frame_names.assign(a.frame_names.begin() + first, a.frame_names.begin() + first + count);
   return out;

@@ -104,7 +104,8 @@ std::vector<Affine> FitClusterTransforms(const Animation& anim, std::span<const 
         const auto& inv = g.inverse_scatter[c];
         for (int r = 0; r < 3; ++r)
           for (int k = 0; k < 3; ++k)
-            a.l[r * 3 + k] = d[r * 3] * inv[k] + d[r * 3 + 1] * inv[3 + k] + d[r * 3 + 2] * inv[6 + k];
+            a.l[r * 3 + k] =
+                d[r * 3] * inv[k] + d[r * 3 + 1] * inv[3 + k] + d[r * 3 + 2] * inv[6 + k];
         for (int r = 0; r < 3; ++r)
           a.t[r] = pbar[r] - (a.l[r * 3] * m[0] + a.l[r * 3 + 1] * m[1] + a.l[r * 3 + 2] * m[2]);
       }

@@ -94,7 +94,9 @@ StatusOr<EncodeResult> Encoder::Encode(const EncoderOptions& o, const ProgressCo
     ProgressContext p;
     p.cancel = progress.cancel;
     if (progress.progress)
-      p.progress = [&, lo, hi](double f, std::string_view stage) { progress.Report(lo + (hi - lo) * f, stage); };
+      p.progress = [&, lo, hi](double f, std::string_view stage) {
+        progress.Report(lo + (hi - lo) * f, stage);
+      };
     return p;
   };
 
@@ -134,7 +136,8 @@ StatusOr<EncodeResult> Encoder::Encode(const EncoderOptions& o, const ProgressCo
     RenumberByFirstAppearance(c.segmentation.cluster_of_vertex);
     c.adjacency = ClusterAdjacency(c.segmentation.cluster_of_vertex, c.segmentation.cluster_count,
                                    anim.triangles, c.segmentation.virtual_edges);
-    c.partition_payload = EncodePartition(c.segmentation.cluster_of_vertex, c.segmentation.cluster_count);
+    c.partition_payload =
+        EncodePartition(c.segmentation.cluster_of_vertex, c.segmentation.cluster_count);
     c.edges_payload = EncodeVirtualEdges(c.segmentation.virtual_edges);
     c.seg_key = seg_key;
     c.transform_key.reset();
@@ -146,9 +149,11 @@ StatusOr<EncodeResult> Encoder::Encode(const EncoderOptions& o, const ProgressCo
 
   // 3. Transforms: fit, then code segment by segment (closed loop).
   const int32_t coded_frames = n_frames - 1;
-  const int32_t segment_frames =
-      o.segment_frames > 0 ? std::min(o.segment_frames, std::max(1, coded_frames)) : std::max(1, coded_frames);
-  const TransformStageKey transform_key{o.qt, static_cast<int>(o.basis), o.improvements.cross_product,
+  const int32_t segment_frames = o.segment_frames > 0
+                                     ? std::min(o.segment_frames, std::max(1, coded_frames))
+                                     : std::max(1, coded_frames);
+  const TransformStageKey transform_key{o.qt, static_cast<int>(o.basis),
+                                        o.improvements.cross_product,
                                         static_cast<int>(o.cross_product_scale), segment_frames};
   if (c.transform_key != transform_key) {
     progress.Report(0.6, "transforms");
@@ -163,8 +168,10 @@ StatusOr<EncodeResult> Encoder::Encode(const EncoderOptions& o, const ProgressCo
       const std::vector<Affine> fitted =
           FitClusterTransforms(anim, key, c.geometry, first, first + frames, o.threads);
       BinEncoder enc;
-      const std::vector<Affine> decoded = EncodeTransformSegment(enc, fitted, c.geometry, frames, tp);
-      std::copy(decoded.begin(), decoded.end(), c.transforms.begin() + static_cast<size_t>(first - 1) * k_count);
+      const std::vector<Affine> decoded =
+          EncodeTransformSegment(enc, fitted, c.geometry, frames, tp);
+      std::copy(decoded.begin(), decoded.end(),
+                c.transforms.begin() + static_cast<size_t>(first - 1) * k_count);
       c.transform_payloads.push_back(SegmentPayload(s, enc.Finish()));
       if (cancelled()) return CancelledError("encoding cancelled");
     }
@@ -174,20 +181,23 @@ StatusOr<EncodeResult> Encoder::Encode(const EncoderOptions& o, const ProgressCo
   }
 
   // 4. Weights (improvements 3.3, 3.4) on the decoded transforms; then the skinning prediction.
-  const WeightStageKey weight_key{o.qw, o.improvements.sum_to_one_weights, o.improvements.one_minus_w0};
+  const WeightStageKey weight_key{o.qw, o.improvements.sum_to_one_weights,
+                                  o.improvements.one_minus_w0};
   if (c.weight_key != weight_key) {
     progress.Report(0.7, "weights");
     // Keep a vertex's neighbour weights when the squared error they remove exceeds λ per bit,
     // λ = (ln 2 / 6) Δ_T² (high-rate slope of a uniform quantiser of step Δ_T).
     const double step_t = c.bbox_diagonal / std::ldexp(1.0, o.qt);
     const WeightCodingParams wp{1.0 / std::ldexp(1.0, o.qw), o.improvements.sum_to_one_weights,
-                                o.improvements.one_minus_w0, std::numbers::ln2 / 6 * step_t * step_t};
+                                o.improvements.one_minus_w0,
+                                std::numbers::ln2 / 6 * step_t * step_t};
     BinEncoder enc;
     c.weights = EncodeWeights(enc, anim, key, c.segmentation.cluster_of_vertex, c.adjacency,
                               c.transforms, wp, o.threads);
     c.weight_payload = enc.Finish();
     c.prediction.assign(static_cast<size_t>(std::max(0, coded_frames)) * n_vertices * 3, 0.0);
-    PredictFrames(key, c.weights, c.transforms, k_count, std::max(0, coded_frames), c.prediction, o.threads);
+    PredictFrames(key, c.weights, c.transforms, k_count, std::max(0, coded_frames), c.prediction,
+                  o.threads);
     c.weight_key = weight_key;
     c.residual_key.reset();
     c.runs.weights = true;
@@ -200,7 +210,8 @@ StatusOr<EncodeResult> Encoder::Encode(const EncoderOptions& o, const ProgressCo
     progress.Report(0.8, "residuals");
     c.reconstruction.assign(c.prediction.size(), 0.0f);
     c.residual_payloads.clear();
-    const ResidualCodingParams rp{c.bbox_diagonal / std::ldexp(1.0, o.qr), o.residual_mode, o.dct_block};
+    const ResidualCodingParams rp{c.bbox_diagonal / std::ldexp(1.0, o.qr), o.residual_mode,
+                                  o.dct_block};
     for (int32_t first = 1, s = 0; first < n_frames; first += segment_frames, ++s) {
       const int32_t frames = std::min(segment_frames, n_frames - first);
       const size_t offset = static_cast<size_t>(first - 1) * n_vertices * 3;

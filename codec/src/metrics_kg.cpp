@@ -24,7 +24,8 @@ StatusOr<double> KarniGotsmanError(const Animation& original, const Animation& d
       }
   }
   if (!(spread > 0))
-    return InvalidArgumentError("every frame of the original collapses to its centroid (KG is undefined)");
+    return InvalidArgumentError(
+        "every frame of the original collapses to its centroid (KG is undefined)");
   return 100.0 * std::sqrt(error / spread);
 }
 

@@ -66,8 +66,10 @@ StatusOr<ResidualMode> ParseResidualMode(const std::string& text) {
 
 const char* ResidualModeName(ResidualMode mode) {
   switch (mode) {
-    case ResidualMode::kDct: return "dct";
-    case ResidualMode::kTemporal: return "temporal";
+    case ResidualMode::kDct:
+      return "dct";
+    case ResidualMode::kTemporal:
+      return "temporal";
   }
   return "unknown";
 }

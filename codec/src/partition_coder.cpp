@@ -55,22 +55,25 @@ StatusOr<std::vector<int32_t>> DecodePartition(std::span<const uint8_t> bytes, i
     int32_t c = previous;
     if (!is_same) {
       int is_new = 1;
-      if (seen < cluster_count) is_new = dec.Decode(fresh);
-      else is_new = 0;
+      if (seen < cluster_count)
+        is_new = dec.Decode(fresh);
+      else
+        is_new = 0;
       if (is_new) {
         c = seen++;
       } else {
         c = static_cast<int32_t>(dec.DecodeBypassBits(BitsFor(seen)));
-        if (c >= seen) return CorruptDataError("partition: vertex " + std::to_string(v) +
-                                               " refers to cluster " + std::to_string(c) +
-                                               " before it appears");
+        if (c >= seen)
+          return CorruptDataError("partition: vertex " + std::to_string(v) + " refers to cluster " +
+                                  std::to_string(c) + " before it appears");
       }
     }
     if (dec.failed()) break;
     partition[v] = c;
     previous = c;
   }
-  if (dec.failed()) return CorruptDataError("partition: entropy-coded data is truncated or corrupt");
+  if (dec.failed())
+    return CorruptDataError("partition: entropy-coded data is truncated or corrupt");
   if (seen != cluster_count)
     return CorruptDataError("partition: " + std::to_string(seen) + " clusters used, header says " +
                             std::to_string(cluster_count));

@@ -20,8 +20,7 @@ ParamKey KeyOf(const EncoderOptions& o) {
 
 StatusOr<RateControlResult> EncodeAtTargetRate(Encoder& encoder, const RateControlOptions& options,
                                                const ProgressContext& progress) {
-  if (!(options.target_bpfv > 0))
-    return InvalidArgumentError("target bpfv must be positive");
+  if (!(options.target_bpfv > 0)) return InvalidArgumentError("target bpfv must be positive");
   RdSweepOptions sweep = options.sweep;
   sweep.measure_sted = false;
   ProgressContext sweep_progress;
@@ -52,7 +51,8 @@ StatusOr<RateControlResult> EncodeAtTargetRate(Encoder& encoder, const RateContr
     FAMC_ASSIGN_OR_RETURN(EncodeResult enc, encoder.Encode(eo));
     RdPoint p;
     if (full) {
-      FAMC_ASSIGN_OR_RETURN(const ErrorMeasures m, MeasureError(encoder.animation(), enc.reconstruction));
+      FAMC_ASSIGN_OR_RETURN(const ErrorMeasures m,
+                            MeasureError(encoder.animation(), enc.reconstruction));
       p.kg = m.kg;
       p.sted = m.sted;
       p.sted_s = m.sted_s;
@@ -76,12 +76,19 @@ StatusOr<RateControlResult> EncodeAtTargetRate(Encoder& encoder, const RateContr
     const int32_t n_vertices = encoder.animation().vertex_count;
     auto apply = [&](EncoderOptions m, int param, int d) {
       switch (param) {
-        case 0: m.qr = std::clamp(m.qr + d, 0, 24); break;
-        case 1: m.qt = std::clamp(m.qt + d, 1, 24); break;
-        case 2: m.qw = std::clamp(m.qw + d, 1, 20); break;
+        case 0:
+          m.qr = std::clamp(m.qr + d, 0, 24);
+          break;
+        case 1:
+          m.qt = std::clamp(m.qt + d, 1, 24);
+          break;
+        case 2:
+          m.qw = std::clamp(m.qw + d, 1, 20);
+          break;
         default:
           m.target_clusters = std::clamp<int32_t>(
-              static_cast<int32_t>(std::lround(m.target_clusters * (d > 0 ? 1.4 : 0.7))), 1, n_vertices);
+              static_cast<int32_t>(std::lround(m.target_clusters * (d > 0 ? 1.4 : 0.7))), 1,
+              n_vertices);
       }
       return m;
     };
@@ -97,7 +104,8 @@ StatusOr<RateControlResult> EncodeAtTargetRate(Encoder& encoder, const RateContr
       m.qt = std::clamp(o.qt + 1, 1, 24);
       moves.push_back(m);
       EncoderOptions t = o;
-      t.residual_mode = o.residual_mode == ResidualMode::kDct ? ResidualMode::kTemporal : ResidualMode::kDct;
+      t.residual_mode =
+          o.residual_mode == ResidualMode::kDct ? ResidualMode::kTemporal : ResidualMode::kDct;
       if (o.qr > 0) moves.push_back(t);
     }
     bool improved = false;

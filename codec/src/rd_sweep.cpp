@@ -9,7 +9,8 @@ namespace famc {
 
 std::vector<int32_t> DefaultClusterCounts(int32_t vertex_count) {
   std::vector<int32_t> out;
-  for (int32_t k : {8, 24, 64}) out.push_back(std::clamp<int32_t>(k, 1, std::max(1, vertex_count / 4)));
+  for (int32_t k : {8, 24, 64})
+    out.push_back(std::clamp<int32_t>(k, 1, std::max(1, vertex_count / 4)));
   out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;
 }
@@ -29,8 +30,8 @@ std::vector<RdPoint> RdParetoFront(const std::vector<RdPoint>& points, bool whol
 StatusOr<RdSweepResult> RunRdSweep(Encoder& encoder, const RdSweepOptions& o,
                                    const ProgressContext& progress) {
   const Animation& original = encoder.animation();
-  std::vector<int32_t> counts = o.cluster_counts.empty() ? DefaultClusterCounts(original.vertex_count)
-                                                         : o.cluster_counts;
+  std::vector<int32_t> counts =
+      o.cluster_counts.empty() ? DefaultClusterCounts(original.vertex_count) : o.cluster_counts;
   std::vector<int> qrs = o.qr_values;
   if (qrs.empty())
     for (int q = 5; q <= 13; ++q) qrs.push_back(q);
@@ -39,7 +40,10 @@ StatusOr<RdSweepResult> RunRdSweep(Encoder& encoder, const RdSweepOptions& o,
   const std::vector<int> qws = o.qw_values.empty() ? std::vector<int>{5, 7} : o.qw_values;
 
   // Grid in cache-friendly order: for each cluster count and qt, qw, every qr.
-  struct Setting { int32_t k; int qt, qw, qr; };
+  struct Setting {
+    int32_t k;
+    int qt, qw, qr;
+  };
   std::vector<Setting> grid;
   for (int32_t k : counts)
     for (int off : offsets) {

@@ -53,7 +53,8 @@ int Band(int k) {
 
 // Context state of the DCT coefficient coder; the encoder and decoder walk it identically.
 struct DctContexts {
-  std::vector<UnsignedCoder> count = std::vector<UnsignedCoder>(kCountContexts, UnsignedCoder(16, 1));
+  std::vector<UnsignedCoder> count =
+      std::vector<UnsignedCoder>(kCountContexts, UnsignedCoder(16, 1));
   std::vector<SignedCoder> level = std::vector<SignedCoder>(kBands, SignedCoder(14, 0));
   std::vector<UnsignedCoder> last_level = std::vector<UnsignedCoder>(kBands, UnsignedCoder(14, 0));
 };
@@ -106,7 +107,8 @@ void EncodeCoefficients(BinEncoder& enc, DctContexts& ctx, std::span<const int64
   for (uint64_t k = 0; k + 1 < count; ++k) ctx.level[Band(static_cast<int>(k))].Encode(enc, q[k]);
   if (count > 0) {
     const int64_t last = q[count - 1];
-    ctx.last_level[Band(static_cast<int>(count - 1))].Encode(enc, static_cast<uint64_t>(std::abs(last)) - 1);
+    ctx.last_level[Band(static_cast<int>(count - 1))].Encode(
+        enc, static_cast<uint64_t>(std::abs(last)) - 1);
     enc.EncodeBypass(last < 0 ? 1 : 0);
   }
 }
@@ -117,8 +119,10 @@ uint64_t DecodeCoefficients(BinDecoder& dec, DctContexts& ctx, int n, uint64_t p
   if (count > static_cast<uint64_t>(n)) count = n;  // corrupt stream: stay in bounds
   for (uint64_t k = 0; k + 1 < count; ++k) q[k] = ctx.level[Band(static_cast<int>(k))].Decode(dec);
   if (count > 0) {
-    const uint64_t mag = std::min<uint64_t>(ctx.last_level[Band(static_cast<int>(count - 1))].Decode(dec),
-                                            uint64_t{1} << 50) + 1;
+    const uint64_t mag =
+        std::min<uint64_t>(ctx.last_level[Band(static_cast<int>(count - 1))].Decode(dec),
+                           uint64_t{1} << 50) +
+        1;
     q[count - 1] = dec.DecodeBypass() ? -static_cast<int64_t>(mag) : static_cast<int64_t>(mag);
   }
   return count;

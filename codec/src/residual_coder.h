@@ -34,6 +34,7 @@ void DecodeResiduals(BinDecoder& decoder, int32_t vertex_count, int32_t frames,
                      std::span<float> reconstruction);
 
 // Writes float(prediction) into reconstruction (the qr == 0 case: no residuals).
-void ReconstructWithoutResiduals(std::span<const double> prediction, std::span<float> reconstruction);
+void ReconstructWithoutResiduals(std::span<const double> prediction,
+                                 std::span<float> reconstruction);
 
 }  // namespace famc

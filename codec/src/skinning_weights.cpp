@@ -132,8 +132,8 @@ VertexWeights OwnClusterWeights(std::span<const int32_t> partition) {
   return w;
 }
 
-VertexWeights EncodeWeights(BinEncoder& encoder, const Animation& anim,
-                            std::span<const float> key, std::span<const int32_t> partition,
+VertexWeights EncodeWeights(BinEncoder& encoder, const Animation& anim, std::span<const float> key,
+                            std::span<const int32_t> partition,
                             const std::vector<std::vector<int32_t>>& adjacency,
                             std::span<const Affine> transforms, const WeightCodingParams& params,
                             int threads) {
@@ -178,17 +178,18 @@ VertexWeights EncodeWeights(BinEncoder& encoder, const Animation& anim,
     const Eigen::VectorXd& sol = solutions[v];
     const size_t n = clusters.size();
     q.assign(n, 0);
-    q[0] = std::llround(std::clamp((params.one_minus_w0 ? 1.0 - sol[0] : sol[0]) / params.step,
-                                   -1e12, 1e12));
-    for (size_t k = 1; k < n; ++k) q[k] = std::llround(std::clamp(sol[k] / params.step, -1e12, 1e12));
+    q[0] = std::llround(
+        std::clamp((params.one_minus_w0 ? 1.0 - sol[0] : sol[0]) / params.step, -1e12, 1e12));
+    for (size_t k = 1; k < n; ++k)
+      q[k] = std::llround(std::clamp(sol[k] / params.step, -1e12, 1e12));
     w.assign(n, 0);
     Dequantise(q, params, w);
     Eigen::VectorXd wq = Eigen::Map<Eigen::VectorXd>(w.data(), static_cast<Eigen::Index>(n));
     Eigen::VectorXd own = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n));
     own[0] = 1;
     const double gain = SquaredError(systems[v], own) - SquaredError(systems[v], wq);
-    double bits = BinCost(1, ctx.has_weights[previous_flag]) -
-                  BinCost(0, ctx.has_weights[previous_flag]);
+    double bits =
+        BinCost(1, ctx.has_weights[previous_flag]) - BinCost(0, ctx.has_weights[previous_flag]);
     bits += ctx.own.Cost(q[0]);
     for (size_t k = 1; k < n; ++k) bits += ctx.neighbour.Cost(q[k]);
     const int keep = gain > params.lambda * bits ? 1 : 0;

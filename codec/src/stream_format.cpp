@@ -64,9 +64,11 @@ StatusOr<StreamHeader> ParseHeader(std::span<const uint8_t> bytes, const Decoder
   FAMC_RETURN_IF_ERROR(get_count("vertex count", limits.max_vertices, 1, &h.vertex_count));
   FAMC_RETURN_IF_ERROR(get_count("frame count", limits.max_frames, 1, &h.frame_count));
   FAMC_RETURN_IF_ERROR(get_count("triangle count", limits.max_triangles, 0, &h.triangle_count));
-  FAMC_RETURN_IF_ERROR(get_count("cluster count", std::min<int64_t>(limits.max_clusters, h.vertex_count),
-                                 1, &h.cluster_count));
-  FAMC_RETURN_IF_ERROR(get_count("segment frames", std::max(1, h.frame_count), 1, &h.segment_frames));
+  FAMC_RETURN_IF_ERROR(get_count("cluster count",
+                                 std::min<int64_t>(limits.max_clusters, h.vertex_count), 1,
+                                 &h.cluster_count));
+  FAMC_RETURN_IF_ERROR(
+      get_count("segment frames", std::max(1, h.frame_count), 1, &h.segment_frames));
   if (static_cast<int64_t>(h.frame_count) * h.vertex_count * 3 > limits.max_position_floats)
     return ResourceExhaustedError("header: " + std::to_string(h.frame_count) + " frames x " +
                                   std::to_string(h.vertex_count) +
@@ -93,7 +95,8 @@ StatusOr<StreamHeader> ParseHeader(std::span<const uint8_t> bytes, const Decoder
                             ", qw " + std::to_string(h.qw) + ", qr " + std::to_string(h.qr) + ")");
   if (mode > 1) return UnsupportedError("header: unknown residual mode " + std::to_string(mode));
   h.residual_mode = static_cast<ResidualMode>(mode);
-  if (block < 2 || block > 256) return CorruptDataError("header: DCT block " + std::to_string(block));
+  if (block < 2 || block > 256)
+    return CorruptDataError("header: DCT block " + std::to_string(block));
   h.dct_block = block;
   if (!(h.residual_rounding >= 0 && h.residual_rounding <= 0.5))
     return CorruptDataError("header: residual rounding offset out of range");
@@ -133,13 +136,20 @@ StreamInfo MakeStreamInfo(const StreamHeader& h, const ContainerView& container,
   for (const ChunkView& c : container.chunks) {
     const uint64_t n = c.payload.size();
     payload += n;
-    if (c.tag == kTagKeyFrame) b.key_frame += n;
-    else if (c.tag == kTagPartition) b.partition += n;
-    else if (c.tag == kTagVirtualEdges) b.virtual_edges += n;
-    else if (c.tag == kTagWeights) b.weights += n;
-    else if (c.tag == kTagTransforms) b.transforms += n;
-    else if (c.tag == kTagResiduals) b.residuals += n;
-    else payload -= n;  // unknown chunks count as container overhead
+    if (c.tag == kTagKeyFrame)
+      b.key_frame += n;
+    else if (c.tag == kTagPartition)
+      b.partition += n;
+    else if (c.tag == kTagVirtualEdges)
+      b.virtual_edges += n;
+    else if (c.tag == kTagWeights)
+      b.weights += n;
+    else if (c.tag == kTagTransforms)
+      b.transforms += n;
+    else if (c.tag == kTagResiduals)
+      b.residuals += n;
+    else
+      payload -= n;  // unknown chunks count as container overhead
   }
   b.header = total_bytes - payload;
   return info;

@@ -43,8 +43,9 @@ nlohmann::json JsonOf(const std::string& out) {
 class CodecCli : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("famc_cli_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = fs::temp_directory_path() /
+           ("famc_cli_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(dir_);
     sample_ = famc::testing::SampleInput().string();
     ASSERT_TRUE(fs::exists(sample_)) << "bundled sample missing: build target famc_sample";
@@ -55,11 +56,13 @@ class CodecCli : public ::testing::Test {
 };
 
 TEST_F(CodecCli, EncodeJsonReportsRatesAndChunks) {
-  const auto r = RunFamc("encode " + sample_ + " -o " + (dir_ / "s.famc").string() + " --clusters 10 --json -q");
+  const auto r = RunFamc("encode " + sample_ + " -o " + (dir_ / "s.famc").string() +
+                         " --clusters 10 --json -q");
   ASSERT_EQ(r.exit_code, 0) << r.out;
   const auto j = JsonOf(r.out);
   ASSERT_TRUE(j.is_object()) << r.out;
-  for (const char* key : {"bytes", "bpfv", "bpfv_no_key", "bytes_per_chunk", "clusters", "encode_s"})
+  for (const char* key :
+       {"bytes", "bpfv", "bpfv_no_key", "bytes_per_chunk", "clusters", "encode_s"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_EQ(j["clusters"], 10);
   EXPECT_EQ(j["bytes"].template get<uint64_t>(), fs::file_size(dir_ / "s.famc"));
@@ -68,8 +71,10 @@ TEST_F(CodecCli, EncodeJsonReportsRatesAndChunks) {
 
 TEST_F(CodecCli, DecodeWritesEveryFrameWithTheInputConnectivity) {
   const fs::path stream = dir_ / "s.famc";
-  ASSERT_EQ(RunFamc("encode " + sample_ + " -o " + stream.string() + " --clusters 8 -q").exit_code, 0);
-  const auto r = RunFamc("decode " + stream.string() + " -o " + (dir_ / "out").string() + " --format obj -q");
+  ASSERT_EQ(RunFamc("encode " + sample_ + " -o " + stream.string() + " --clusters 8 -q").exit_code,
+            0);
+  const auto r =
+      RunFamc("decode " + stream.string() + " -o " + (dir_ / "out").string() + " --format obj -q");
   ASSERT_EQ(r.exit_code, 0) << r.out;
   auto original = famc::ReadAnimation(sample_);
   auto decoded = famc::ReadAnimation(dir_ / "out");
@@ -84,8 +89,13 @@ TEST_F(CodecCli, DecodeWritesEveryFrameWithTheInputConnectivity) {
 TEST_F(CodecCli, HighBitCountsRoundTripBelowKg001) {
   const fs::path stream = dir_ / "s.famc";
   ASSERT_EQ(RunFamc("encode " + sample_ + " -o " + stream.string() +
-                " --qt 16 --qw 16 --qr 16 --key-bits 20 --clusters 20 -q").exit_code, 0);
-  ASSERT_EQ(RunFamc("decode " + stream.string() + " -o " + (dir_ / "d.pc2").string() + " --format pc2 -q").exit_code, 0);
+                    " --qt 16 --qw 16 --qr 16 --key-bits 20 --clusters 20 -q")
+                .exit_code,
+            0);
+  ASSERT_EQ(
+      RunFamc("decode " + stream.string() + " -o " + (dir_ / "d.pc2").string() + " --format pc2 -q")
+          .exit_code,
+      0);
   auto original = famc::ReadAnimation(sample_);
   auto decoded = famc::ReadAnimation(dir_ / "d.pc2");
   ASSERT_TRUE(decoded.ok()) << decoded.status().ToString();
@@ -96,7 +106,9 @@ TEST_F(CodecCli, HighBitCountsRoundTripBelowKg001) {
 
 TEST_F(CodecCli, InfoOnAStreamPrintsItsHeader) {
   const fs::path stream = dir_ / "s.famc";
-  ASSERT_EQ(RunFamc("encode " + sample_ + " -o " + stream.string() + " --clusters 8 --qr 0 -q").exit_code, 0);
+  ASSERT_EQ(
+      RunFamc("encode " + sample_ + " -o " + stream.string() + " --clusters 8 --qr 0 -q").exit_code,
+      0);
   const auto r = RunFamc("info " + stream.string() + " --json");
   ASSERT_EQ(r.exit_code, 0) << r.out;
   const auto j = JsonOf(r.out);
@@ -109,7 +121,8 @@ TEST_F(CodecCli, InfoOnAStreamPrintsItsHeader) {
 
 TEST_F(CodecCli, RejectsTruncatedStream) {
   const fs::path stream = dir_ / "s.famc";
-  ASSERT_EQ(RunFamc("encode " + sample_ + " -o " + stream.string() + " --clusters 8 -q").exit_code, 0);
+  ASSERT_EQ(RunFamc("encode " + sample_ + " -o " + stream.string() + " --clusters 8 -q").exit_code,
+            0);
   fs::resize_file(stream, fs::file_size(stream) / 2);
   const auto d = RunFamc("decode " + stream.string() + " -o " + (dir_ / "o").string() + " -q");
   EXPECT_EQ(d.exit_code, 1);
@@ -132,7 +145,8 @@ TEST_F(CodecCli, RejectsBadOptions) {
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.out.find("qt"), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(dir_ / "s.famc"));
-  const auto m = RunFamc("encode " + sample_ + " -o " + (dir_ / "s.famc").string() + " --improvements bogus -q");
+  const auto m = RunFamc("encode " + sample_ + " -o " + (dir_ / "s.famc").string() +
+                         " --improvements bogus -q");
   EXPECT_EQ(m.exit_code, 1);
   EXPECT_NE(m.out.find("bogus"), std::string::npos);
 }
@@ -149,9 +163,11 @@ TEST_F(CodecCli, EncodeNeverLeavesAHalfWrittenOutputOnFailure) {
 
 TEST_F(CodecCli, DecodeRefusesToOverwriteItsInput) {
   const fs::path stream = dir_ / "s.famc";
-  ASSERT_EQ(RunFamc("encode " + sample_ + " -o " + stream.string() + " --clusters 8 -q").exit_code, 0);
+  ASSERT_EQ(RunFamc("encode " + sample_ + " -o " + stream.string() + " --clusters 8 -q").exit_code,
+            0);
   const auto before = fs::file_size(stream);
-  const auto r = RunFamc("decode " + stream.string() + " -o " + stream.string() + " --format pc2 -q");
+  const auto r =
+      RunFamc("decode " + stream.string() + " -o " + stream.string() + " --format pc2 -q");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(fs::file_size(stream), before);
 }
@@ -164,7 +180,8 @@ TEST_F(CodecCli, RdPrintsAParetoFrontSortedByRate) {
   const auto& front = j["front"];
   ASSERT_GE(front.size(), 2u);
   for (size_t i = 1; i < front.size(); ++i) {
-    EXPECT_GT(front[i]["bpfv_no_key"].template get<double>(), front[i - 1]["bpfv_no_key"].template get<double>());
+    EXPECT_GT(front[i]["bpfv_no_key"].template get<double>(),
+              front[i - 1]["bpfv_no_key"].template get<double>());
     EXPECT_LT(front[i]["kg"].template get<double>(), front[i - 1]["kg"].template get<double>());
   }
   EXPECT_TRUE(front[0].contains("params"));
@@ -173,7 +190,8 @@ TEST_F(CodecCli, RdPrintsAParetoFrontSortedByRate) {
 TEST_F(CodecCli, TargetBpfvStaysAtOrUnderTheTarget) {
   const double target = 1.2;
   const fs::path stream = dir_ / "t.famc";
-  const auto r = RunFamc("encode " + sample_ + " -o " + stream.string() + " --target-bpfv 1.2 --json -q");
+  const auto r =
+      RunFamc("encode " + sample_ + " -o " + stream.string() + " --target-bpfv 1.2 --json -q");
   ASSERT_EQ(r.exit_code, 0) << r.out;
   const auto j = JsonOf(r.out);
   EXPECT_LE(j["bpfv"].template get<double>(), target);

@@ -38,9 +38,10 @@ void CheckRateControl(const Animation& anim, double target) {
   auto chosen = EncodeAtTargetRate(encoder, rc);
   ASSERT_TRUE(chosen.ok()) << chosen.status().ToString();
   EXPECT_LE(chosen->encoded.stats.bpfv, target);
-  EXPECT_LE(8.0 * chosen->encoded.bytes.size() / (double(anim.vertex_count) * anim.frame_count), target);
-  EXPECT_LE(chosen->best.kg, 1.05 * best) << "rate control KG " << chosen->best.kg
-                                          << " vs dense sweep " << best;
+  EXPECT_LE(8.0 * chosen->encoded.bytes.size() / (double(anim.vertex_count) * anim.frame_count),
+            target);
+  EXPECT_LE(chosen->best.kg, 1.05 * best)
+      << "rate control KG " << chosen->best.kg << " vs dense sweep " << best;
 }
 
 TEST(RateControl, NeverAboveTargetAndNearTheDenseSweepOnTheSample) {

@@ -42,7 +42,8 @@ inline Animation WavySheet(int n = 12, int frames = 20, bool with_cube = true) {
     if (with_cube) {
       const double ang = 1.5 * t, ca = std::cos(ang), sa = std::sin(ang);
       for (int k = 0; k < 8; ++k) {
-        const double cx = (k & 1) ? 0.1 : -0.1, cy = (k & 2) ? 0.1 : -0.1, cz = (k & 4) ? 0.1 : -0.1;
+        const double cx = (k & 1) ? 0.1 : -0.1, cy = (k & 2) ? 0.1 : -0.1,
+                     cz = (k & 4) ? 0.1 : -0.1;
         float* p = a.position(f, sheet + k);
         p[0] = static_cast<float>(1.4 + ca * cx - sa * cy + 0.2 * t);
         p[1] = static_cast<float>(0.5 + sa * cx + ca * cy);

@@ -35,8 +35,9 @@ inline std::optional<std::filesystem::path> SharedSequence(const std::string& na
 }  // namespace famc::testing
 
 // Skips the current test with a message naming the missing sequence.
-#define FAMC_REQUIRE_SHARED_SEQUENCE(var, name)                                              \
-  auto var##_opt = ::famc::testing::SharedSequence(name);                                     \
-  if (!var##_opt) GTEST_SKIP() << "../shared/data/" << name                                  \
-                               << " is not available (set FAMC_SHARED_DATA); skipping";      \
+#define FAMC_REQUIRE_SHARED_SEQUENCE(var, name)                           \
+  auto var##_opt = ::famc::testing::SharedSequence(name);                 \
+  if (!var##_opt)                                                         \
+    GTEST_SKIP() << "../shared/data/" << name                             \
+                 << " is not available (set FAMC_SHARED_DATA); skipping"; \
   const std::filesystem::path var = *var##_opt

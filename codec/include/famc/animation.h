@@ -23,8 +23,8 @@ struct Animation {
   int32_t vertex_count = 0;
   int32_t frame_count = 0;
   std::vector<Triangle> triangles;
-  std::vector<float> positions;  // frame_count * vertex_count * 3
-  double frame_rate = 25.0;      // frames per second; 0 when unknown
+  std::vector<float> positions;          // frame_count * vertex_count * 3
+  double frame_rate = 25.0;              // frames per second; 0 when unknown
   std::vector<std::string> frame_names;  // optional, one per frame (e.g. source file names)
   std::string name;                      // optional, e.g. the input's base name
 

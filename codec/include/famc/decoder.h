@@ -94,6 +94,7 @@ struct DecoderOptions {
 
 // Reads the header and chunk table only (cheap; validates the container and CRCs).
 StatusOr<StreamInfo> ProbeStream(std::span<const uint8_t> bytes, const DecoderLimits& limits = {});
-StatusOr<DecodedAnimation> Decode(std::span<const uint8_t> bytes, const DecoderOptions& options = {});
+StatusOr<DecodedAnimation> Decode(std::span<const uint8_t> bytes,
+                                  const DecoderOptions& options = {});
 
 }  // namespace famc

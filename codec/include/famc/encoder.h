@@ -27,7 +27,7 @@ struct EncodeStats {
   double bpfv_no_key = 0;  // the same without the key-frame chunk
   ChunkBytes chunk_bytes;
   int32_t clusters = 0;
-  double seconds = 0;      // wall time of this Encode call
+  double seconds = 0;  // wall time of this Encode call
 };
 
 // Which stages the last Encode call ran (false: taken from the cache).
@@ -51,7 +51,8 @@ class Encoder {
   Encoder(const Encoder&) = delete;
   Encoder& operator=(const Encoder&) = delete;
 
-  StatusOr<EncodeResult> Encode(const EncoderOptions& options, const ProgressContext& progress = {});
+  StatusOr<EncodeResult> Encode(const EncoderOptions& options,
+                                const ProgressContext& progress = {});
   const StageRuns& last_runs() const;
   const Animation& animation() const;
 

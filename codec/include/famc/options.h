@@ -17,11 +17,11 @@ namespace famc {
 
 // The five improvements of Petřík & Váša (paper section 3), each switchable.
 struct Improvements {
-  bool closest_virtual_edges = true;   // 3.1: component pairs joined at the closest average pair
-  bool neighbour_inclusion = true;     // 3.2: neighbours join small virtual clusters (cost only)
-  bool sum_to_one_weights = true;      // 3.3: constrained LS + renormalisation in the decoder
-  bool one_minus_w0 = true;            // 3.4: store 1 - w0 instead of w0
-  bool cross_product = true;           // 3.5: predict the 4th control point by a cross product
+  bool closest_virtual_edges = true;  // 3.1: component pairs joined at the closest average pair
+  bool neighbour_inclusion = true;    // 3.2: neighbours join small virtual clusters (cost only)
+  bool sum_to_one_weights = true;     // 3.3: constrained LS + renormalisation in the decoder
+  bool one_minus_w0 = true;           // 3.4: store 1 - w0 instead of w0
+  bool cross_product = true;          // 3.5: predict the 4th control point by a cross product
 
   static Improvements None() { return {false, false, false, false, false}; }
   static Improvements All() { return {}; }

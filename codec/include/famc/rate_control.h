@@ -20,9 +20,9 @@ struct RateControlOptions {
 };
 
 struct RateControlResult {
-  RdPoint best;           // the chosen parameters and their measures
-  EncodeResult encoded;   // the stream for them
-  int candidates = 0;     // encodes evaluated
+  RdPoint best;          // the chosen parameters and their measures
+  EncodeResult encoded;  // the stream for them
+  int candidates = 0;    // encodes evaluated
 };
 
 StatusOr<RateControlResult> EncodeAtTargetRate(Encoder& encoder, const RateControlOptions& options,

@@ -20,9 +20,9 @@ struct RdSweepOptions {
   EncoderOptions base;                  // improvements, modes, seed, threads, key bits
   std::vector<int32_t> cluster_counts;  // empty: a default set derived from the vertex count
   std::vector<int> qr_values;           // empty: 5..13 (0 is always tried too)
-  std::vector<int> qt_offsets;          // qt = qr + offset (for qr = 0: qt = 8 + offset); empty: {2, 4}
-  std::vector<int> qw_values;           // empty: {5, 7}
-  bool measure_sted = true;             // STED (s, t) of every point, not only KG
+  std::vector<int> qt_offsets;  // qt = qr + offset (for qr = 0: qt = 8 + offset); empty: {2, 4}
+  std::vector<int> qw_values;   // empty: {5, 7}
+  bool measure_sted = true;     // STED (s, t) of every point, not only KG
 };
 
 struct RdPoint {

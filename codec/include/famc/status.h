@@ -47,7 +47,9 @@ class [[nodiscard]] Status {
   std::string message_;
 };
 
-inline Status InvalidArgumentError(std::string m) { return {StatusCode::kInvalidArgument, std::move(m)}; }
+inline Status InvalidArgumentError(std::string m) {
+  return {StatusCode::kInvalidArgument, std::move(m)};
+}
 inline Status NotFoundError(std::string m) { return {StatusCode::kNotFound, std::move(m)}; }
 inline Status IoError(std::string m) { return {StatusCode::kIoError, std::move(m)}; }
 inline Status ParseError(std::string m) { return {StatusCode::kParseError, std::move(m)}; }
@@ -62,7 +64,7 @@ inline Status InternalError(std::string m) { return {StatusCode::kInternal, std:
 template <typename T>
 class [[nodiscard]] StatusOr {
  public:
-  StatusOr(T value) : data_(std::move(value)) {}  // NOLINT: implicit by design
+  StatusOr(T value) : data_(std::move(value)) {}        // NOLINT: implicit by design
   StatusOr(Status status) : data_(std::move(status)) {  // NOLINT: implicit by design
     assert(!std::get<Status>(data_).ok() && "StatusOr built from an OK status");
     if (std::get<Status>(data_).ok()) data_ = InternalError("StatusOr built from an OK status");
@@ -90,9 +92,9 @@ class [[nodiscard]] StatusOr {
 #define FAMC_CONCAT_(a, b) FAMC_CONCAT_INNER_(a, b)
 
 // Returns from the current function when `expr` (a Status) is not OK.
-#define FAMC_RETURN_IF_ERROR(expr)             \
-  do {                                         \
-    ::famc::Status famc_status_ = (expr);      \
+#define FAMC_RETURN_IF_ERROR(expr)               \
+  do {                                           \
+    ::famc::Status famc_status_ = (expr);        \
     if (!famc_status_.ok()) return famc_status_; \
   } while (0)
 
