@@ -45,7 +45,7 @@ struct EncoderFlags {
   std::string improvements;
   std::string residual_mode = "dct";
   std::string basis = "centroid";
-  std::string cross_scale = "radius";
+  std::string cross_scale = "geometric";
 
   void Add(CLI::App* app);
   Status Resolve();

@@ -72,7 +72,8 @@ struct EncoderOptions {
 
   Improvements improvements;
   ControlPointBasis basis = ControlPointBasis::kCentroidRadius;
-  CrossProductScale cross_product_scale = CrossProductScale::kRadius;
+  // kGeometricMean measured 0.6-0.7% better (Table 2, KG) than kRadius on dance and cow.
+  CrossProductScale cross_product_scale = CrossProductScale::kGeometricMean;
 
   uint64_t seed = 1;  // random virtual edges and tie-breaking; same seed -> same bytes
   int threads = 0;    // 0 = hardware concurrency; the output never depends on it
