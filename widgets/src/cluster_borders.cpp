@@ -74,7 +74,7 @@ void ClusterBorderOverlay::setPartition(std::span<const int32_t> partition) {
   lines_->Modified();
   edge_count_ = static_cast<int64_t>(edges.size());
   actor_->SetVisibility(visible_ && edge_count_ > 0);
-  view_->requestRender();
+  if (visible_) view_->requestRender();
 }
 
 void ClusterBorderOverlay::setVisible(bool visible) {

@@ -1,0 +1,66 @@
+// HeatmapPanel: controls map to HeatmapSettings; fixed bounds only enabled for the fixed policy.
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QSignalSpy>
+#include <QTest>
+
+#include "famc/widgets/heatmap_panel.h"
+#include "gui_test_support.h"
+
+using namespace famc::widgets;
+
+class HeatmapPanelTest : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void defaultsToPlainSurfaceAndGlobalRange() {
+    HeatmapPanel panel;
+    QVERIFY(panel.settings() == HeatmapSettings{});
+    QVERIFY(!panel.fixedMinBox()->isEnabled());
+  }
+
+  void choosingAQuantityEmitsSettings() {
+    HeatmapPanel panel;
+    QSignalSpy changed(&panel, &HeatmapPanel::settingsChanged);
+    panel.quantityBox()->setCurrentIndex(
+        panel.quantityBox()->findData(static_cast<int>(HeatmapQuantity::kClusterId)));
+    QCOMPARE(changed.count(), 1);
+    QVERIFY(panel.settings().quantity == HeatmapQuantity::kClusterId);
+    panel.bordersBox()->setChecked(true);
+    panel.reversedBox()->setChecked(true);
+    QCOMPARE(changed.count(), 3);
+    QVERIFY(panel.settings().cluster_borders && panel.settings().reversed);
+  }
+
+  void fixedPolicyEnablesBounds() {
+    HeatmapPanel panel;
+    panel.rangePolicyBox()->setCurrentIndex(
+        panel.rangePolicyBox()->findData(static_cast<int>(RangePolicy::kFixed)));
+    QVERIFY(panel.fixedMinBox()->isEnabled() && panel.fixedMaxBox()->isEnabled());
+    panel.fixedMaxBox()->setValue(0.25);
+    QCOMPARE(panel.settings().fixed_max, 0.25);
+    QVERIFY(panel.settings().range == RangePolicy::kFixed);
+  }
+
+  void setSettingsEmitsNothing() {
+    HeatmapPanel panel;
+    QSignalSpy changed(&panel, &HeatmapPanel::settingsChanged);
+    HeatmapSettings s;
+    s.quantity = HeatmapQuantity::kTemporalError;
+    s.range = RangePolicy::kSymmetric;
+    panel.setSettings(s);
+    QCOMPARE(changed.count(), 0);
+    QVERIFY(panel.settings() == s);
+  }
+
+  void showsTheRangeInUse() {
+    HeatmapPanel panel;
+    panel.showRange(0.001, 0.5);
+    QCOMPARE(panel.rangeLabel()->text(), QString("0.001 .. 0.5"));
+  }
+};
+
+QTEST_MAIN(HeatmapPanelTest)
+#include "heatmap_panel_test.moc"
