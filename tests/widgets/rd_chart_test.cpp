@@ -1,0 +1,69 @@
+// RdChart: background sweeps give two Pareto fronts (rate up, KG down); the current point.
+#include <QLabel>
+#include <QLineSeries>
+#include <QScatterSeries>
+#include <QSignalSpy>
+#include <QTest>
+
+#include "famc/widgets/rd_chart.h"
+#include "gui_test_support.h"
+
+using famc::widgets::RdChart;
+
+class RdChartTest : public QObject {
+  Q_OBJECT
+
+ private:
+  std::shared_ptr<const famc::Animation> sphere_ =
+      std::make_shared<const famc::Animation>(famc::testing::MakeRipplingSphere(12, 16, 8));
+
+  static bool IsFront(const QList<QPointF>& points) {
+    for (qsizetype i = 1; i < points.size(); ++i) {
+      if (!(points[i].x() > points[i - 1].x() && points[i].y() < points[i - 1].y())) return false;
+    }
+    return !points.isEmpty();
+  }
+
+ private slots:
+  void computesBothFronts() {
+    RdChart chart;
+    QSignalSpy computed(&chart, &RdChart::computed);
+    chart.setOriginal(sphere_);
+    QVERIFY(chart.compute(famc::EncoderOptions{}));
+    QVERIFY(chart.isComputing());
+    QTRY_COMPARE_WITH_TIMEOUT(computed.count(), 1, 120000);
+    QVERIFY(IsFront(chart.currentFrontSeries()->points()));
+    QVERIFY(IsFront(chart.originalFrontSeries()->points()));
+    QVERIFY(chart.statusLabel()->text().contains("Pareto"));
+  }
+
+  void newerComputeReplacesRunningOne() {
+    RdChart chart;
+    QSignalSpy computed(&chart, &RdChart::computed);
+    chart.setOriginal(sphere_);
+    QVERIFY(chart.compute(famc::EncoderOptions{}));
+    famc::EncoderOptions other;
+    other.qw = 6;
+    QVERIFY(chart.compute(other));
+    QTRY_VERIFY_WITH_TIMEOUT(!chart.isComputing(), 120000);
+    QCOMPARE(computed.count(), 1);  // only the newest request is plotted
+  }
+
+  void withoutOriginalNothingStarts() {
+    RdChart chart;
+    QVERIFY(!chart.compute(famc::EncoderOptions{}));
+    QVERIFY(!chart.isComputing());
+  }
+
+  void marksTheCurrentPoint() {
+    RdChart chart;
+    chart.setCurrentPoint(1.5, 0.3);
+    QCOMPARE(chart.currentPointSeries()->points().size(), 1);
+    QCOMPARE(chart.currentPointSeries()->points().first(), QPointF(1.5, 0.3));
+    chart.setCurrentPoint(2.0, 0.2);
+    QCOMPARE(chart.currentPointSeries()->points().size(), 1);
+  }
+};
+
+QTEST_MAIN(RdChartTest)
+#include "rd_chart_test.moc"
