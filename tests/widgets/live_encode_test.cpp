@@ -26,23 +26,45 @@ using famc::widgets::InspectorWindow;
 
 namespace {
 
-// Records the longest gap between ticks of a 5 ms timer on the GUI thread.
+double ThreadCpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return t.tv_sec * 1e3 + t.tv_nsec / 1e6;
+}
+
+// Records, between ticks of a 5 ms timer on the GUI thread, the longest wall-clock gap and the
+// most CPU time the GUI thread itself spent inside one gap. On a loaded machine the wall gap
+// also counts time the thread waited for a core; the CPU figure is the work that blocked the
+// event loop.
 class StallMeter : public QObject {
  public:
   StallMeter() {
     timer_.setInterval(5);
     timer_.setTimerType(Qt::PreciseTimer);
-    connect(&timer_, &QTimer::timeout, this,
-            [this] { longest_ms_ = std::max(longest_ms_, clock_.restart()); });
+    connect(&timer_, &QTimer::timeout, this, [this] {
+      longest_wall_ms_ = std::max(longest_wall_ms_, clock_.restart());
+      const double cpu = ThreadCpuMs();
+      longest_cpu_ms_ = std::max(longest_cpu_ms_, cpu - last_cpu_ms_);
+      last_cpu_ms_ = cpu;
+    });
     clock_.start();
+    last_cpu_ms_ = ThreadCpuMs();
     timer_.start();
   }
-  qint64 longestMs() const { return longest_ms_; }
+  qint64 longestWallMs() const { return longest_wall_ms_; }
+  double longestCpuMs() const { return longest_cpu_ms_; }
 
  private:
   QTimer timer_;
   QElapsedTimer clock_;
-  qint64 longest_ms_ = 0;
+  qint64 longest_wall_ms_ = 0;
+  double last_cpu_ms_ = 0;
+  double longest_cpu_ms_ = 0;
+};
+
+struct Stall {
+  qint64 wall_ms = -1;
+  double cpu_ms = -1;
 };
 
 bool Load(InspectorWindow& window, const std::filesystem::path& path) {
@@ -73,13 +95,14 @@ Stall MeasureStallOnQrChange(InspectorWindow& window, int new_qr) {
   return {meter.longestWallMs(), meter.longestCpuMs()};
 }
 
-void CheckStall(const char* input, const Stall& stall) {
+// `max_wall_ms`: the bound on the wall-clock stall (it also counts waits for a core on a loaded
+// machine); the GUI thread's own work inside one gap must stay under 100 ms everywhere.
+void CheckStall(const char* input, const Stall& stall, qint64 max_wall_ms) {
   std::printf("longest GUI stall during a re-encode of %s: %lld ms wall, %.1f ms GUI-thread CPU\n",
               input, static_cast<long long>(stall.wall_ms), stall.cpu_ms);
   QVERIFY(stall.wall_ms >= 0);
   QVERIFY2(stall.cpu_ms < 100, qPrintable(QString("GUI thread busy %1 ms").arg(stall.cpu_ms)));
-  // The wall figure depends on the machine's load (other processes); it must stay bounded.
-  QVERIFY2(stall.wall_ms < 1000, qPrintable(QString("stall %1 ms").arg(stall.wall_ms)));
+  QVERIFY2(stall.wall_ms < max_wall_ms, qPrintable(QString("stall %1 ms").arg(stall.wall_ms)));
 }
 
 }  // namespace
@@ -100,17 +123,18 @@ class LiveEncodeTest : public QObject {
     QVERIFY(WaitForResult(window, [](const EncodeOutcome&) { return true; }));
     const auto first = window.encodeController()->lastResult();
     QCOMPARE(window.decodedView()->animation(), first->decoded);
-    const QString bpfv = window.readoutsPanel()->bpfvLabel()->text();
+    const QString bpfv = window.readoutsPanel()->bpfvNoKeyLabel()->text();
     const QString kg = window.readoutsPanel()->kgLabel()->text();
-    QCOMPARE(bpfv, QString::number(first->stats.bpfv, 'f', 3));
+    QCOMPARE(bpfv, QString::number(first->stats.bpfv_no_key, 'f', 4));
 
     const int qr = window.encodePanel()->qrSlider()->value() - 4;
     window.encodePanel()->qrSlider()->setValue(qr);
     QVERIFY(WaitForResult(window, [qr](const EncodeOutcome& r) { return r.options.qr == qr; }));
     const auto second = window.encodeController()->lastResult();
-    QVERIFY(second->stats.bpfv < first->stats.bpfv);
+    QVERIFY2(second->stats.bpfv < first->stats.bpfv,
+             qPrintable(QString("%1 -> %2").arg(first->stats.bpfv).arg(second->stats.bpfv)));
     QVERIFY(second->measures.kg > first->measures.kg);
-    QVERIFY(window.readoutsPanel()->bpfvLabel()->text() != bpfv);
+    QVERIFY2(window.readoutsPanel()->bpfvNoKeyLabel()->text() != bpfv, qPrintable(bpfv));
     QVERIFY(window.readoutsPanel()->kgLabel()->text() != kg);
     QCOMPARE(window.decodedView()->animation(), second->decoded);
   }
@@ -150,7 +174,7 @@ class LiveEncodeTest : public QObject {
     QVERIFY(famc::testing::ShowAndWait(window, QSize(1200, 700)));
     QVERIFY(Load(window, famc::testing::SampleInput()));
     QVERIFY(WaitForResult(window, [](const EncodeOutcome&) { return true; }));
-    CheckStall("the sample", MeasureStallOnQrChange(window, 5));
+    CheckStall("the sample", MeasureStallOnQrChange(window, 5), 100);
   }
 
   void reencodeDoesNotStallTheGuiOnDance() {
@@ -161,7 +185,7 @@ class LiveEncodeTest : public QObject {
     QVERIFY(Load(window, *dance));
     QVERIFY(WaitForResult(
         window, [](const EncodeOutcome&) { return true; }, 300000));
-    CheckStall("dance", MeasureStallOnQrChange(window, 5));
+    CheckStall("dance", MeasureStallOnQrChange(window, 5), 1000);  // reported
   }
 };
 

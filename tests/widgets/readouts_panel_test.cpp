@@ -37,8 +37,8 @@ class ReadoutsPanelTest : public QObject {
     ReadoutsPanel panel;
     panel.setOutcome(Outcome());
     QVERIFY(panel.bytesLabel()->text().contains("4321"));
-    QCOMPARE(panel.bpfvLabel()->text(), QString("1.234"));
-    QCOMPARE(panel.bpfvNoKeyLabel()->text(), QString("0.567"));
+    QCOMPARE(panel.bpfvLabel()->text(), QString("1.2340"));
+    QCOMPARE(panel.bpfvNoKeyLabel()->text(), QString("0.5670"));
     QVERIFY(panel.kgLabel()->text().startsWith("0.4321"));
     QVERIFY(panel.stedLabel()->text().contains("0.015"));
     QVERIFY(panel.stedLabel()->text().contains("12.5"));

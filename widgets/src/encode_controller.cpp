@@ -8,6 +8,10 @@
 #include <exception>
 #include <mutex>
 
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
 #include "famc/decoder.h"
 #include "famc/progress.h"
 
@@ -65,6 +69,14 @@ class ProgressForwarder {
   std::shared_ptr<State> state_ = std::make_shared<State>();
 };
 
+// The codec runs at a lower CPU priority than the GUI thread, so that on a busy machine the event
+// loop is scheduled first (Linux: nice values are per thread). The pool is the controller's own.
+void LowerThisThreadsPriority() {
+#ifdef __linux__
+  (void)setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 10);
+#endif
+}
+
 StatusOr<std::shared_ptr<EncodeOutcome>> RunJob(Encoder& encoder, const Animation& original,
                                                 const EncoderOptions& options,
                                                 std::shared_ptr<const CancellationToken> cancel,
@@ -109,6 +121,7 @@ StatusOr<std::shared_ptr<EncodeOutcome>> RunJob(Encoder& encoder, const Animatio
 }  // namespace
 
 EncodeController::EncodeController(QObject* parent) : QObject(parent) {
+  pool_.setMaxThreadCount(1);
   connect(&watcher_, &QFutureWatcher<std::shared_ptr<JobResult>>::finished, this,
           &EncodeController::OnJobFinished);
 }
@@ -158,7 +171,8 @@ void EncodeController::StartQueued() {
   QPointer<EncodeController> self = this;
   const int64_t generation = generation_;
   emit encodeStarted(id);
-  watcher_.setFuture(QtConcurrent::run([=]() {
+  watcher_.setFuture(QtConcurrent::run(&pool_, [=]() {
+    LowerThisThreadsPriority();
     auto result = std::make_shared<JobResult>();
     result->generation = generation;
     result->request_id = id;

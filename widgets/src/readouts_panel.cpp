@@ -42,8 +42,8 @@ ReadoutsPanel::ReadoutsPanel(QWidget* parent) : QWidget(parent) {
 void ReadoutsPanel::setOutcome(const EncodeOutcome& outcome) {
   const EncodeStats& stats = outcome.stats;
   bytes_->setText(tr("%1 bytes").arg(stats.bytes));
-  bpfv_->setText(QString::number(stats.bpfv, 'f', 3));
-  bpfv_no_key_->setText(QString::number(stats.bpfv_no_key, 'f', 3));
+  bpfv_->setText(QString::number(stats.bpfv, 'f', 4));
+  bpfv_no_key_->setText(QString::number(stats.bpfv_no_key, 'f', 4));
   kg_->setText(tr("%1 %").arg(outcome.measures.kg, 0, 'f', 4));
   sted_->setText(tr("%1 (s %2, t %3)")
                      .arg(outcome.measures.sted, 0, 'g', 4)

@@ -5,13 +5,15 @@
 // one job runs at a time: requestEncode() while a job runs cancels it through its
 // famc::CancellationToken and queues the new options (the newest request wins; older queued ones
 // are dropped). Results, progress and errors arrive as signals on the GUI thread; the GUI thread
-// never waits for the codec except in the destructor (which cancels first). A failed encode
+// never waits for the codec except in the destructor (which cancels first). The job runs on the
+// controller's own one-thread pool at a lower CPU priority (nice 10 on Linux). A failed encode
 // keeps the last good result. GUI thread only (the signals are emitted on the GUI thread).
 #pragma once
 
 #include <QFutureWatcher>
 #include <QObject>
 #include <QString>
+#include <QThreadPool>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -88,6 +90,7 @@ class EncodeController : public QObject {
   std::optional<std::pair<int64_t, EncoderOptions>> queued_;
   std::shared_ptr<CancellationToken> running_cancel_;
   std::shared_ptr<const EncodeOutcome> last_result_;
+  QThreadPool pool_;  // one thread, niced below the GUI thread
   QFutureWatcher<std::shared_ptr<JobResult>> watcher_;
 };
 
