@@ -48,6 +48,8 @@ QWidget* TitledPanel(QLabel* title, QWidget* body, QWidget* parent) {
   layout->setContentsMargins(0, 0, 0, 0);
   layout->setSpacing(2);
   title->setAlignment(Qt::AlignCenter);
+  // Long titles (the decoded side's figures) must not squeeze the other view.
+  title->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
   layout->addWidget(title);
   layout->addWidget(body, 1);
   return panel;
@@ -249,7 +251,7 @@ Status InspectorWindow::setOriginal(std::shared_ptr<const Animation> animation) 
   timeline_->pause();
   (void)original_view_->setAnimation(animation);
   (void)decoded_view_->setAnimation(animation);
-  decoded_title_->setText(tr("Decoded (not encoded yet: showing the original)"));
+  decoded_title_->setText(tr("Decoded (encoding; showing the original)"));
   timeline_->setFrameCount(animation->frame_count, animation->frame_rate);
   const QString name = QString::fromStdString(animation->name);
   setWindowTitle(name.isEmpty() ? tr("FAMC Inspector") : tr("FAMC Inspector - %1").arg(name));
