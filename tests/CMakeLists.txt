@@ -61,7 +61,8 @@ if(FAMC_BUILD_GUI)
     famc_test_defines(${name})
     add_dependencies(${name} famc_sample)
     add_test(NAME gui.${name} COMMAND ${name})
-    set_tests_properties(gui.${name} PROPERTIES LABELS gui TIMEOUT 300 RESOURCE_LOCK display)
+    # RUN_SERIAL: the live-encode stall test measures event-loop gaps; nothing else may load the CPU.
+    set_tests_properties(gui.${name} PROPERTIES LABELS gui TIMEOUT 300 RESOURCE_LOCK display RUN_SERIAL TRUE)
   endforeach()
 endif()
 
