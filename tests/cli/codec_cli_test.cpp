@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "cli_runner.h"
 #include "famc/io.h"
 #include "famc/metrics.h"
 #include "test_data.h"
@@ -16,22 +17,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// stdout and stderr together: the checks below look for messages wherever they are printed.
 struct RunResult {
-  int exit_code = -1;
+  int exit_code;
   std::string out;
 };
-
-RunResult RunFamc(const std::string& args) {
-  const std::string cmd = std::string(FAMC_CLI_PATH) + " " + args + " 2>&1";
-  RunResult r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.out.append(buf.data(), n);
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+RunResult RunCombined(const std::string& args) {
+  const famc::testing::CliResult r = famc::testing::RunFamc(args);
+  return {r.exit_code, r.out + r.err};
 }
 
 nlohmann::json JsonOf(const std::string& out) {
@@ -56,8 +49,8 @@ class CodecCli : public ::testing::Test {
 };
 
 TEST_F(CodecCli, EncodeJsonReportsRatesAndChunks) {
-  const auto r = RunFamc("encode " + sample_ + " -o " + (dir_ / "s.famc").string() +
-                         " --clusters 10 --json -q");
+  const auto r = RunCombined("encode " + sample_ + " -o " + (dir_ / "s.famc").string() +
+                             " --clusters 10 --json -q");
   ASSERT_EQ(r.exit_code, 0) << r.out;
   const auto j = JsonOf(r.out);
   ASSERT_TRUE(j.is_object()) << r.out;
@@ -71,10 +64,11 @@ TEST_F(CodecCli, EncodeJsonReportsRatesAndChunks) {
 
 TEST_F(CodecCli, DecodeWritesEveryFrameWithTheInputConnectivity) {
   const fs::path stream = dir_ / "s.famc";
-  ASSERT_EQ(RunFamc("encode " + sample_ + " -o " + stream.string() + " --clusters 8 -q").exit_code,
-            0);
-  const auto r =
-      RunFamc("decode " + stream.string() + " -o " + (dir_ / "out").string() + " --format obj -q");
+  ASSERT_EQ(
+      RunCombined("encode " + sample_ + " -o " + stream.string() + " --clusters 8 -q").exit_code,
+      0);
+  const auto r = RunCombined("decode " + stream.string() + " -o " + (dir_ / "out").string() +
+                             " --format obj -q");
   ASSERT_EQ(r.exit_code, 0) << r.out;
   auto original = famc::ReadAnimation(sample_);
   auto decoded = famc::ReadAnimation(dir_ / "out");
@@ -88,14 +82,14 @@ TEST_F(CodecCli, DecodeWritesEveryFrameWithTheInputConnectivity) {
 
 TEST_F(CodecCli, HighBitCountsRoundTripBelowKg001) {
   const fs::path stream = dir_ / "s.famc";
-  ASSERT_EQ(RunFamc("encode " + sample_ + " -o " + stream.string() +
-                    " --qt 16 --qw 16 --qr 16 --key-bits 20 --clusters 20 -q")
+  ASSERT_EQ(RunCombined("encode " + sample_ + " -o " + stream.string() +
+                        " --qt 16 --qw 16 --qr 16 --key-bits 20 --clusters 20 -q")
                 .exit_code,
             0);
-  ASSERT_EQ(
-      RunFamc("decode " + stream.string() + " -o " + (dir_ / "d.pc2").string() + " --format pc2 -q")
-          .exit_code,
-      0);
+  ASSERT_EQ(RunCombined("decode " + stream.string() + " -o " + (dir_ / "d.pc2").string() +
+                        " --format pc2 -q")
+                .exit_code,
+            0);
   auto original = famc::ReadAnimation(sample_);
   auto decoded = famc::ReadAnimation(dir_ / "d.pc2");
   ASSERT_TRUE(decoded.ok()) << decoded.status().ToString();
@@ -106,10 +100,10 @@ TEST_F(CodecCli, HighBitCountsRoundTripBelowKg001) {
 
 TEST_F(CodecCli, InfoOnAStreamPrintsItsHeader) {
   const fs::path stream = dir_ / "s.famc";
-  ASSERT_EQ(
-      RunFamc("encode " + sample_ + " -o " + stream.string() + " --clusters 8 --qr 0 -q").exit_code,
-      0);
-  const auto r = RunFamc("info " + stream.string() + " --json");
+  ASSERT_EQ(RunCombined("encode " + sample_ + " -o " + stream.string() + " --clusters 8 --qr 0 -q")
+                .exit_code,
+            0);
+  const auto r = RunCombined("info " + stream.string() + " --json");
   ASSERT_EQ(r.exit_code, 0) << r.out;
   const auto j = JsonOf(r.out);
   EXPECT_EQ(j["vertices"], 2204);
@@ -121,13 +115,14 @@ TEST_F(CodecCli, InfoOnAStreamPrintsItsHeader) {
 
 TEST_F(CodecCli, RejectsTruncatedStream) {
   const fs::path stream = dir_ / "s.famc";
-  ASSERT_EQ(RunFamc("encode " + sample_ + " -o " + stream.string() + " --clusters 8 -q").exit_code,
-            0);
+  ASSERT_EQ(
+      RunCombined("encode " + sample_ + " -o " + stream.string() + " --clusters 8 -q").exit_code,
+      0);
   fs::resize_file(stream, fs::file_size(stream) / 2);
-  const auto d = RunFamc("decode " + stream.string() + " -o " + (dir_ / "o").string() + " -q");
+  const auto d = RunCombined("decode " + stream.string() + " -o " + (dir_ / "o").string() + " -q");
   EXPECT_EQ(d.exit_code, 1);
   EXPECT_NE(d.out.find("CorruptData"), std::string::npos) << d.out;
-  const auto i = RunFamc("info " + stream.string());
+  const auto i = RunCombined("info " + stream.string());
   EXPECT_EQ(i.exit_code, 1);
   EXPECT_FALSE(fs::exists(dir_ / "o"));
 }
@@ -135,18 +130,19 @@ TEST_F(CodecCli, RejectsTruncatedStream) {
 TEST_F(CodecCli, RejectsWrongMagic) {
   const fs::path bogus = dir_ / "bogus.famc";
   std::ofstream(bogus) << "NOTAFAMCSTREAM, just text";
-  const auto d = RunFamc("decode " + bogus.string() + " -o " + (dir_ / "o").string() + " -q");
+  const auto d = RunCombined("decode " + bogus.string() + " -o " + (dir_ / "o").string() + " -q");
   EXPECT_EQ(d.exit_code, 1);
   EXPECT_NE(d.out.find("magic"), std::string::npos) << d.out;
 }
 
 TEST_F(CodecCli, RejectsBadOptions) {
-  const auto r = RunFamc("encode " + sample_ + " -o " + (dir_ / "s.famc").string() + " --qt 0 -q");
+  const auto r =
+      RunCombined("encode " + sample_ + " -o " + (dir_ / "s.famc").string() + " --qt 0 -q");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.out.find("qt"), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(dir_ / "s.famc"));
-  const auto m = RunFamc("encode " + sample_ + " -o " + (dir_ / "s.famc").string() +
-                         " --improvements bogus -q");
+  const auto m = RunCombined("encode " + sample_ + " -o " + (dir_ / "s.famc").string() +
+                             " --improvements bogus -q");
   EXPECT_EQ(m.exit_code, 1);
   EXPECT_NE(m.out.find("bogus"), std::string::npos);
 }
@@ -154,7 +150,8 @@ TEST_F(CodecCli, RejectsBadOptions) {
 TEST_F(CodecCli, EncodeNeverLeavesAHalfWrittenOutputOnFailure) {
   const fs::path out = dir_ / "keep.famc";
   std::ofstream(out) << "previous contents";
-  const auto r = RunFamc("encode " + (dir_ / "missing").string() + " -o " + out.string() + " -q");
+  const auto r =
+      RunCombined("encode " + (dir_ / "missing").string() + " -o " + out.string() + " -q");
   EXPECT_EQ(r.exit_code, 1);
   std::ifstream in(out);
   std::string s((std::istreambuf_iterator<char>(in)), {});
@@ -163,17 +160,19 @@ TEST_F(CodecCli, EncodeNeverLeavesAHalfWrittenOutputOnFailure) {
 
 TEST_F(CodecCli, DecodeRefusesToOverwriteItsInput) {
   const fs::path stream = dir_ / "s.famc";
-  ASSERT_EQ(RunFamc("encode " + sample_ + " -o " + stream.string() + " --clusters 8 -q").exit_code,
-            0);
+  ASSERT_EQ(
+      RunCombined("encode " + sample_ + " -o " + stream.string() + " --clusters 8 -q").exit_code,
+      0);
   const auto before = fs::file_size(stream);
   const auto r =
-      RunFamc("decode " + stream.string() + " -o " + stream.string() + " --format pc2 -q");
+      RunCombined("decode " + stream.string() + " -o " + stream.string() + " --format pc2 -q");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(fs::file_size(stream), before);
 }
 
 TEST_F(CodecCli, RdPrintsAParetoFrontSortedByRate) {
-  const auto r = RunFamc("rd " + sample_ + " --json -q --no-sted --cluster-counts 8 --points 3");
+  const auto r =
+      RunCombined("rd " + sample_ + " --json -q --no-sted --cluster-counts 8 --points 3");
   ASSERT_EQ(r.exit_code, 0) << r.out;
   const auto j = JsonOf(r.out);
   ASSERT_TRUE(j.contains("front")) << r.out;
@@ -191,7 +190,7 @@ TEST_F(CodecCli, TargetBpfvStaysAtOrUnderTheTarget) {
   const double target = 1.2;
   const fs::path stream = dir_ / "t.famc";
   const auto r =
-      RunFamc("encode " + sample_ + " -o " + stream.string() + " --target-bpfv 1.2 --json -q");
+      RunCombined("encode " + sample_ + " -o " + stream.string() + " --target-bpfv 1.2 --json -q");
   ASSERT_EQ(r.exit_code, 0) << r.out;
   const auto j = JsonOf(r.out);
   EXPECT_LE(j["bpfv"].template get<double>(), target);

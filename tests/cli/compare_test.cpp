@@ -15,35 +15,16 @@
 #include <vector>
 
 #include "famc/rd_curve.h"
+#include "cli_runner.h"
 #include "test_data.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CliResult {
-  int exit_code = -1;
-  std::string out, err;
-};
+using famc::testing::CliResult;
+using famc::testing::RunFamc;
 
-CliResult RunFamc(const std::string& args) {
-  const fs::path err_file =
-      fs::temp_directory_path() / ("famc_compare_err_" + std::to_string(getpid()));
-  const std::string command =
-      std::string("'") + FAMC_CLI_PATH + "' " + args + " 2>'" + err_file.string() + "'";
-  CliResult result;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return result;
-  char buffer[4096];
-  size_t n;
-  while ((n = fread(buffer, 1, sizeof(buffer), pipe)) > 0) result.out.append(buffer, n);
-  const int status = pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(err_file);
-  result.err.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  fs::remove(err_file);
-  return result;
-}
 
 // A small grid: one cluster count, residual levels {0, 4, 14}.
 std::string Compare(const std::string& args) {

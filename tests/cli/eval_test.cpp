@@ -14,39 +14,21 @@
 #include <string>
 #include <vector>
 
+#include "cli_runner.h"
 #include "test_data.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CliResult {
-  int exit_code = -1;
-  std::string out, err;
-};
+using famc::testing::CliResult;
+using famc::testing::RunFamc;
 
 std::string ReadText(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-CliResult RunFamc(const std::string& args) {
-  const fs::path err_file =
-      fs::temp_directory_path() / ("famc_eval_err_" + std::to_string(getpid()));
-  const std::string command =
-      std::string("'") + FAMC_CLI_PATH + "' " + args + " 2>'" + err_file.string() + "'";
-  CliResult result;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return result;
-  char buffer[4096];
-  size_t n;
-  while ((n = fread(buffer, 1, sizeof(buffer), pipe)) > 0) result.out.append(buffer, n);
-  const int status = pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  result.err = ReadText(err_file);
-  fs::remove(err_file);
-  return result;
-}
 
 std::string Quoted(const fs::path& p) { return "'" + p.string() + "'"; }
 

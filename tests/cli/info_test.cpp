@@ -9,21 +9,14 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "cli_runner.h"
 #include "test_data.h"
 
 namespace {
 namespace fs = std::filesystem;
 
-struct CliResult {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
+using famc::testing::CliResult;
+using famc::testing::RunFamc;
 
 std::string Quote(const std::string& s) {
   std::string q = "'";
@@ -31,23 +24,6 @@ std::string Quote(const std::string& s) {
   return q + "'";
 }
 
-// Runs `famc ARGS` and captures exit code, stdout and stderr.
-CliResult RunFamc(const std::string& args) {
-  static int counter = 0;
-  const fs::path base =
-      fs::temp_directory_path() /
-      ("famc_info_test_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-  const std::string cmd = Quote(FAMC_CLI_PATH) + " " + args + " >" + Quote(base.string() + ".out") +
-                          " 2>" + Quote(base.string() + ".err");
-  const int status = std::system(cmd.c_str());
-  CliResult r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = Slurp(base.string() + ".out");
-  r.err = Slurp(base.string() + ".err");
-  fs::remove(base.string() + ".out");
-  fs::remove(base.string() + ".err");
-  return r;
-}
 
 struct Expected {
   const char* name;  // folder in ../shared/data (or unpacked copy)

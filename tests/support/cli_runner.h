@@ -1,0 +1,43 @@
+// Running the real `famc` executable (FAMC_CLI_PATH) from CLI tests, as a user would.
+#pragma once
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+namespace famc::testing {
+
+struct CliResult {
+  int exit_code = -1;  // -1: could not run, or killed by a signal
+  std::string out, err;
+};
+
+// Runs `famc ARGS` (ARGS is passed to the shell as is) and captures stdout and stderr.
+inline CliResult RunFamc(const std::string& args) {
+  namespace fs = std::filesystem;
+  static int serial = 0;
+  const fs::path err_file =
+      fs::temp_directory_path() /
+      ("famc_cli_err_" + std::to_string(getpid()) + "_" + std::to_string(serial++));
+  const std::string command =
+      std::string("'") + FAMC_CLI_PATH + "' " + args + " 2>'" + err_file.string() + "'";
+  CliResult result;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return result;
+  char buffer[4096];
+  size_t n;
+  while ((n = fread(buffer, 1, sizeof(buffer), pipe)) > 0) result.out.append(buffer, n);
+  const int status = pclose(pipe);
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream in(err_file, std::ios::binary);
+  result.err.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  fs::remove(err_file);
+  return result;
+}
+
+}  // namespace famc::testing
