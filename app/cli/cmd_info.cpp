@@ -94,18 +94,18 @@ int RunInfo(const InfoArgs& args) {
   return RunInfoOnAnimation(input, args.mesh, args.json);
 }
 
-const Registrar kInfo("info", "Describe an animation (frames, vertices, triangles, components) or a .famc stream",
-                      [](CLI::App* sub) -> std::function<int()> {
-                        auto args = std::make_shared<InfoArgs>();
-                        sub->add_option("input", args->input,
-                                        "Animation: frame folder, .obj/.off/.ply, .wrl, .pc2, .mdd")
-                            ->required();
-                        sub->add_option(
-                            "--mesh", args->mesh,
-                            "Connectivity for .pc2/.mdd (default: same stem beside it)");
-                        sub->add_flag("--json", args->json, "Print JSON instead of text");
-                        return [args] { return RunInfo(*args); };
-                      });
+const Registrar kInfo(
+    "info", "Describe an animation (frames, vertices, triangles, components) or a .famc stream",
+    [](CLI::App* sub) -> std::function<int()> {
+      auto args = std::make_shared<InfoArgs>();
+      sub->add_option("input", args->input,
+                      "Animation: frame folder, .obj/.off/.ply, .wrl, .pc2, .mdd")
+          ->required();
+      sub->add_option("--mesh", args->mesh,
+                      "Connectivity for .pc2/.mdd (default: same stem beside it)");
+      sub->add_flag("--json", args->json, "Print JSON instead of text");
+      return [args] { return RunInfo(*args); };
+    });
 
 }  // namespace
 }  // namespace famc::cli

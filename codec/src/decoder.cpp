@@ -36,8 +36,8 @@ StatusOr<Parsed> ParseStream(std::span<const uint8_t> bytes, const DecoderLimits
         "FAMC header: " + std::to_string(p.header.frame_count) + " frames x " +
         std::to_string(p.header.vertex_count) + " vertices = " + std::to_string(positions) +
         " coordinates from a " + std::to_string(bytes.size()) + "-byte stream exceed " +
-        "DecoderLimits::max_positions_per_byte (" +
-        std::to_string(limits.max_positions_per_byte) + " per byte)");
+        "DecoderLimits::max_positions_per_byte (" + std::to_string(limits.max_positions_per_byte) +
+        " per byte)");
   return p;
 }
 
@@ -81,10 +81,12 @@ StatusOr<DecodedAnimation> DecodeObservingSegments(std::span<const uint8_t> byte
   FAMC_ASSIGN_OR_RETURN(const auto key_bytes, RequireChunk(p.container, kTagKeyFrame));
   KeyFrameLimits key_limits{options.limits.max_vertices, options.limits.max_triangles};
   FAMC_ASSIGN_OR_RETURN(DecodedKeyFrame key, DecodeKeyFrame(key_bytes, key_limits));
-  if (key.vertex_count != n_vertices || static_cast<int64_t>(key.triangles.size()) != h.triangle_count)
+  if (key.vertex_count != n_vertices ||
+      static_cast<int64_t>(key.triangles.size()) != h.triangle_count)
     return CorruptDataError("key frame has " + std::to_string(key.vertex_count) + " vertices and " +
                             std::to_string(key.triangles.size()) + " triangles; header says " +
-                            std::to_string(n_vertices) + " and " + std::to_string(h.triangle_count));
+                            std::to_string(n_vertices) + " and " +
+                            std::to_string(h.triangle_count));
   FAMC_ASSIGN_OR_RETURN(const auto part_bytes, RequireChunk(p.container, kTagPartition));
   FAMC_ASSIGN_OR_RETURN(out.partition, DecodePartition(part_bytes, n_vertices, h.cluster_count));
   FAMC_ASSIGN_OR_RETURN(const auto edge_bytes, RequireChunk(p.container, kTagVirtualEdges));
@@ -113,7 +115,8 @@ StatusOr<DecodedAnimation> DecodeObservingSegments(std::span<const uint8_t> byte
 
   const TransformCodingParams tp{h.transform_step(), h.improvements.cross_product,
                                  h.cross_product_scale};
-  const ResidualCodingParams rp{h.residual_step(), h.residual_mode, h.dct_block, h.residual_rounding};
+  const ResidualCodingParams rp{h.residual_step(), h.residual_mode, h.dct_block,
+                                h.residual_rounding};
   const int32_t segments = h.segment_count();
   std::vector<double> prediction;
   for (int32_t s = 0; s < segments; ++s) {
@@ -126,7 +129,9 @@ StatusOr<DecodedAnimation> DecodeObservingSegments(std::span<const uint8_t> byte
     if (tdec.failed())
       return CorruptDataError("chunk TRNS of segment " + std::to_string(s) + " is corrupt");
     prediction.assign(static_cast<size_t>(frames) * n_vertices * 3, 0.0);
-    PredictFrames(std::span<const float>(anim.positions.data(), static_cast<size_t>(n_vertices) * 3), out.weights, transforms, h.cluster_count, frames, prediction, 0);
+    PredictFrames(
+        std::span<const float>(anim.positions.data(), static_cast<size_t>(n_vertices) * 3),
+        out.weights, transforms, h.cluster_count, frames, prediction, 0);
     std::span<float> dst(anim.positions.data() + static_cast<size_t>(first) * n_vertices * 3,
                          prediction.size());
     if (h.qr == 0) {

@@ -104,7 +104,8 @@ TEST_F(ObjReadTest, ParsesExponentsAndLeadingPlusExactly) {
 }
 
 TEST_F(ObjReadTest, IndexBeyondVertexCountNamesLine) {
-  ExpectError("v 0 0 0\nv 1 0 0\nv 0 1 0\n\nf 1 2 9\n", StatusCode::kParseError, 5, "vertex index 9");
+  ExpectError("v 0 0 0\nv 1 0 0\nv 0 1 0\n\nf 1 2 9\n", StatusCode::kParseError, 5,
+              "vertex index 9");
 }
 
 TEST_F(ObjReadTest, NegativeIndexBeforeFirstVertexIsOutOfRange) {

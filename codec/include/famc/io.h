@@ -58,7 +58,7 @@ struct ReadOptions {
   std::filesystem::path mesh_path;  // connectivity for .pc2/.mdd; empty: sibling with same stem
   double frame_rate = 0;            // > 0 overrides the file's frame rate
   IoLimits limits;
-  ProgressContext progress;         // reports per frame read; cancellation is honoured
+  ProgressContext progress;  // reports per frame read; cancellation is honoured
 };
 
 StatusOr<Animation> ReadAnimation(const std::filesystem::path& input,
