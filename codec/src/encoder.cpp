@@ -54,7 +54,6 @@ struct Encoder::Cache {
   std::vector<uint8_t> partition_payload, edges_payload;
 
   std::optional<TransformStageKey> transform_key;
-  int32_t segment_frames = 1;
   ClusterGeometry geometry;
   std::vector<Affine> transforms;  // decoded, frames 1..F-1: [(f-1)*K + c]
   std::vector<std::vector<uint8_t>> transform_payloads;
@@ -157,7 +156,6 @@ StatusOr<EncodeResult> Encoder::Encode(const EncoderOptions& o, const ProgressCo
                                         static_cast<int>(o.cross_product_scale), segment_frames};
   if (c.transform_key != transform_key) {
     progress.Report(0.6, "transforms");
-    c.segment_frames = segment_frames;
     c.geometry = BuildClusterGeometry(key, c.segmentation.cluster_of_vertex, k_count, o.basis);
     c.transforms.assign(static_cast<size_t>(std::max(0, coded_frames)) * k_count, Affine{});
     c.transform_payloads.clear();

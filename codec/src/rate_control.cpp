@@ -47,27 +47,10 @@ StatusOr<RateControlResult> EncodeAtTargetRate(Encoder& encoder, const RateContr
   RdPoint current = *best;
 
   // Local refinement: one parameter at a time, accept any improvement that stays under the target.
-  auto evaluate = [&](const EncoderOptions& eo, bool full) -> StatusOr<RdPoint> {
-    FAMC_ASSIGN_OR_RETURN(EncodeResult enc, encoder.Encode(eo));
-    RdPoint p;
-    if (full) {
-      FAMC_ASSIGN_OR_RETURN(const ErrorMeasures m,
-                            MeasureError(encoder.animation(), enc.reconstruction));
-      p.kg = m.kg;
-      p.sted = m.sted;
-      p.sted_s = m.sted_s;
-      p.sted_t = m.sted_t;
-    } else {
-      FAMC_ASSIGN_OR_RETURN(p.kg, KarniGotsmanError(encoder.animation(), enc.reconstruction));
-    }
-    p.options = eo;
-    p.bytes = enc.stats.bytes;
-    p.bpfv = enc.stats.bpfv;
-    p.bpfv_no_key = enc.stats.bpfv_no_key;
-    p.clusters = enc.stats.clusters;
-    p.encode_seconds = enc.stats.seconds;
-    return p;
+  auto evaluate = [&](const EncoderOptions& eo, bool full) {
+    return EvaluateRdPoint(encoder, eo, full);
   };
+
   for (int step = 0; step < options.max_refinement_steps; ++step) {
     if (progress.cancelled()) return CancelledError("rate control cancelled");
     progress.Report(0.8 + 0.2 * step / options.max_refinement_steps, "rate control");

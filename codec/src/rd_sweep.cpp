@@ -15,6 +15,29 @@ std::vector<int32_t> DefaultClusterCounts(int32_t vertex_count) {
   return out;
 }
 
+StatusOr<RdPoint> EvaluateRdPoint(Encoder& encoder, const EncoderOptions& options,
+                                  bool measure_sted) {
+  FAMC_ASSIGN_OR_RETURN(EncodeResult enc, encoder.Encode(options));
+  RdPoint p;
+  if (measure_sted) {
+    FAMC_ASSIGN_OR_RETURN(const ErrorMeasures m,
+                          MeasureError(encoder.animation(), enc.reconstruction));
+    p.kg = m.kg;
+    p.sted = m.sted;
+    p.sted_s = m.sted_s;
+    p.sted_t = m.sted_t;
+  } else {
+    FAMC_ASSIGN_OR_RETURN(p.kg, KarniGotsmanError(encoder.animation(), enc.reconstruction));
+  }
+  p.options = options;
+  p.bytes = enc.stats.bytes;
+  p.bpfv = enc.stats.bpfv;
+  p.bpfv_no_key = enc.stats.bpfv_no_key;
+  p.clusters = enc.stats.clusters;
+  p.encode_seconds = enc.stats.seconds;
+  return p;
+}
+
 std::vector<RdPoint> RdParetoFront(const std::vector<RdPoint>& points, bool whole_file) {
   std::vector<RdPoint> sorted = points;
   auto rate = [&](const RdPoint& p) { return whole_file ? p.bpfv : p.bpfv_no_key; };
@@ -68,26 +91,7 @@ StatusOr<RdSweepResult> RunRdSweep(Encoder& encoder, const RdSweepOptions& o,
     eo.qt = grid[i].qt;
     eo.qw = grid[i].qw;
     eo.qr = grid[i].qr;
-    FAMC_ASSIGN_OR_RETURN(EncodeResult enc, encoder.Encode(eo));
-    RdPoint p;
-    ErrorMeasures m;
-    if (o.measure_sted) {
-      FAMC_ASSIGN_OR_RETURN(m, MeasureError(original, enc.reconstruction));
-    } else {
-      FAMC_ASSIGN_OR_RETURN(m.kg, KarniGotsmanError(original, enc.reconstruction));
-    }
-    p.options = eo;
-    p.bytes = enc.stats.bytes;
-    p.bpfv = enc.stats.bpfv;
-    p.bpfv_no_key = enc.stats.bpfv_no_key;
-    p.kg = m.kg;
-    if (o.measure_sted) {
-      p.sted = m.sted;
-      p.sted_s = m.sted_s;
-      p.sted_t = m.sted_t;
-    }
-    p.clusters = enc.stats.clusters;
-    p.encode_seconds = enc.stats.seconds;
+    FAMC_ASSIGN_OR_RETURN(const RdPoint p, EvaluateRdPoint(encoder, eo, o.measure_sted));
     result.points.push_back(p);
   }
   result.front = RdParetoFront(result.points);

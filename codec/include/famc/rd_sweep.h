@@ -40,6 +40,11 @@ struct RdSweepResult {
   std::vector<RdPoint> front;   // Pareto front of (bpfv_no_key, kg), by increasing rate
 };
 
+// Encodes one parameter set through `encoder` (cached stages) and measures it: KG always, STED
+// (s, t) when `measure_sted`.
+StatusOr<RdPoint> EvaluateRdPoint(Encoder& encoder, const EncoderOptions& options,
+                                  bool measure_sted);
+
 // The default cluster counts for an animation with `vertex_count` vertices.
 std::vector<int32_t> DefaultClusterCounts(int32_t vertex_count);
 
