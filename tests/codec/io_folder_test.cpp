@@ -95,7 +95,7 @@ TEST_F(FolderReadTest, DifferentFaceNamesFrameFaceAndLine) {
   auto anim = ReadAnimation(dir_);
   ASSERT_FALSE(anim.ok());
   EXPECT_EQ(anim.status().code(), StatusCode::kParseError);
-  const std::string& m = anim.status().message();
+  const std::string m = anim.status().message();
   EXPECT_NE(m.find("7.obj:6: face 2 differs"), std::string::npos) << m;
   EXPECT_NE(m.find("first frame 1.obj"), std::string::npos) << m;
 }

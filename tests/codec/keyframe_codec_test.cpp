@@ -129,8 +129,7 @@ void ExpectExactRoundTrip(const TestMesh& m, const KeyFrameOptions& options = {}
   EXPECT_EQ(decoded->vertex_count, m.vertex_count);
   EXPECT_EQ(decoded->triangles, m.triangles);
   ASSERT_EQ(decoded->positions.size(), m.positions.size());
-  EXPECT_EQ(0, std::memcmp(decoded->positions.data(), encoded.decoded_positions.data(),
-                           m.positions.size() * sizeof(float)));
+  EXPECT_EQ(decoded->positions, encoded.decoded_positions);  // bit for bit (finite floats)
   EXPECT_LE(MaxCoordinateError(m, decoded->positions),
             QuantisationBound(m, options.position_bits) * 1.0001 + AbsoluteSlack(m));
   EXPECT_EQ(encoded.sizes.total_bytes, static_cast<int64_t>(encoded.bytes.size()));

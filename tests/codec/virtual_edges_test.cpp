@@ -141,13 +141,13 @@ TEST(VirtualEdgesTest, ManyComponentsUseNearestPairsAndStayConnected) {
 
 TEST(VirtualEdgesTest, IsolatedVerticesAreComponentsToo) {
   Animation a = SeparateGrids(2, 2);
-  a.vertex_count += 1;  // one unused vertex at the end
   std::vector<float> positions;
   for (int32_t f = 0; f < a.frame_count; ++f) {
     const float* p = a.position(f, 0);
-    positions.insert(positions.end(), p, p + (a.vertex_count - 1) * 3);
+    positions.insert(positions.end(), p, p + a.vertex_count * 3);
     positions.insert(positions.end(), {9.f, 9.f, 9.f});
   }
+  a.vertex_count += 1;  // one unused vertex at the end of every frame
   a.positions = positions;
   const auto edges = ComputeVirtualEdges(a, VirtualEdgeMode::kClosestAveragePair, 1);
   EXPECT_EQ(edges.size(), 3u);
