@@ -3,7 +3,7 @@
 #   bash cmake/dev.sh inspector   install packages, build, open the inspector on the bundled sample
 #   bash cmake/dev.sh test        install packages, build, run the whole test suite (under Xvfb)
 # Environment: FAMC_PRESET (default "release"), FAMC_JOBS (default: number of cores),
-#   FAMC_FUZZ_SECONDS (seconds per fuzzer in `test`, default 20).
+#   FAMC_FUZZ_SECONDS (seconds per fuzzer in `test`, default 60).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$root"
@@ -44,6 +44,6 @@ ASAN_OPTIONS=detect_leaks=1:halt_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_
   FAMC_SHARED_DATA="$root/build/asan/no-shared-data" FAMC_UNPACKED_DATA="$root/build/asan/no-shared-data" \
   ctest --test-dir build/asan --output-on-failure -j "$jobs" --timeout 900 -FS shared_data -E unpack_shared_data
 
-# Fuzzers (clang, libFuzzer + ASan + UBSan): each for FAMC_FUZZ_SECONDS (default 20); any crash,
+# Fuzzers (clang, libFuzzer + ASan + UBSan): each for FAMC_FUZZ_SECONDS (default 60); any crash,
 # timeout or memory blow-up fails. Prints executions and executions per second per fuzzer.
-FAMC_FUZZ_SECONDS=${FAMC_FUZZ_SECONDS:-20} FAMC_JOBS=$jobs bash cmake/run-fuzzers.sh
+FAMC_FUZZ_SECONDS=${FAMC_FUZZ_SECONDS:-60} FAMC_JOBS=$jobs bash cmake/run-fuzzers.sh
