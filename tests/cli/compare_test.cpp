@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "famc/rd_curve.h"
 #include "cli_runner.h"
+#include "famc/rd_curve.h"
 #include "test_data.h"
 
 namespace {
@@ -24,7 +24,6 @@ namespace fs = std::filesystem;
 
 using famc::testing::CliResult;
 using famc::testing::RunFamc;
-
 
 // A small grid: one cluster count, residual levels {0, 4, 14}.
 std::string Compare(const std::string& args) {

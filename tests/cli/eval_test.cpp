@@ -29,7 +29,6 @@ std::string ReadText(const fs::path& file) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-
 std::string Quoted(const fs::path& p) { return "'" + p.string() + "'"; }
 
 class EvalCliTest : public ::testing::Test {

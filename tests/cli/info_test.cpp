@@ -24,7 +24,6 @@ std::string Quote(const std::string& s) {
   return q + "'";
 }
 
-
 struct Expected {
   const char* name;  // folder in ../shared/data (or unpacked copy)
   const char* file;  // file inside it, or "" for a frame folder
