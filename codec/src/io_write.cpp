@@ -39,6 +39,19 @@ void AppendVertexLines(std::string& out, const Animation& a, int32_t frame, cons
   }
 }
 
+// One line per triangle: `lead` then the three indices plus `index_base` (OBJ: 'f', 1-based;
+// OFF and PLY: '3', 0-based).
+void AppendFaceLines(std::string& out, const Animation& a, char lead, int32_t index_base) {
+  for (const Triangle& t : a.triangles) {
+    out += lead;
+    for (int32_t i : t) {
+      out += ' ';
+      AppendInt(out, i + index_base);
+    }
+    out += '\n';
+  }
+}
+
 std::string MeshText(const Animation& a, int32_t frame, FrameFormat format) {
   std::string out;
   out.reserve(static_cast<size_t>(a.vertex_count) * 40 + a.triangles.size() * 24 + 256);
@@ -46,14 +59,7 @@ std::string MeshText(const Animation& a, int32_t frame, FrameFormat format) {
     case FrameFormat::kObj:
       out += "# written by famc\n";
       AppendVertexLines(out, a, frame, "v ");
-      for (const Triangle& t : a.triangles) {
-        out += 'f';
-        for (int32_t i : t) {
-          out += ' ';
-          AppendInt(out, i + 1);
-        }
-        out += '\n';
-      }
+      AppendFaceLines(out, a, 'f', 1);
       break;
     case FrameFormat::kOff:
       out += "OFF\n";
@@ -62,14 +68,7 @@ std::string MeshText(const Animation& a, int32_t frame, FrameFormat format) {
       AppendInt(out, static_cast<int64_t>(a.triangles.size()));
       out += " 0\n";
       AppendVertexLines(out, a, frame, "");
-      for (const Triangle& t : a.triangles) {
-        out += '3';
-        for (int32_t i : t) {
-          out += ' ';
-          AppendInt(out, i);
-        }
-        out += '\n';
-      }
+      AppendFaceLines(out, a, '3', 0);
       break;
     case FrameFormat::kPly:
       out += "ply\nformat ascii 1.0\ncomment written by famc\nelement vertex ";
@@ -78,14 +77,7 @@ std::string MeshText(const Animation& a, int32_t frame, FrameFormat format) {
       AppendInt(out, static_cast<int64_t>(a.triangles.size()));
       out += "\nproperty list uchar int vertex_indices\nend_header\n";
       AppendVertexLines(out, a, frame, "");
-      for (const Triangle& t : a.triangles) {
-        out += '3';
-        for (int32_t i : t) {
-          out += ' ';
-          AppendInt(out, i);
-        }
-        out += '\n';
-      }
+      AppendFaceLines(out, a, '3', 0);
       break;
   }
   return out;
