@@ -9,24 +9,11 @@
 #include "fuzz_support.h"
 #include "io_mesh.h"
 
-namespace {
-
-int32_t HeaderPoints(const uint8_t* data, size_t size) {
-  if (size < 16 + 4) return 3;
-  const uint8_t* p = data + 16;
-  const uint32_t n = false
-                         ? uint32_t{p[0]} << 24 | uint32_t{p[1]} << 16 | uint32_t{p[2]} << 8 | p[3]
-                         : uint32_t{p[3]} << 24 | uint32_t{p[2]} << 16 | uint32_t{p[1]} << 8 | p[0];
-  return n <= 4096 ? static_cast<int32_t>(n) : 3;
-}
-
-}  // namespace
-
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   static const std::filesystem::path file = famc::fuzz::ScratchFile(".pc2");
   famc::fuzz::WriteScratch(file, data, size);
   famc::io::MeshData mesh;
-  mesh.vertex_count = HeaderPoints(data, size);
+  mesh.vertex_count = famc::fuzz::SmallHeaderCount(data, size, 16, false);
   mesh.positions.assign(static_cast<size_t>(mesh.vertex_count) * 3, 0.0f);
   const auto anim = famc::io::ReadPc2(file, mesh, "fuzz.obj", famc::ReadOptions{});
   if (!anim.ok()) {

@@ -40,6 +40,18 @@ inline void WriteScratch(const std::filesystem::path& file, const uint8_t* data,
 }
 
 // A successful read or decode must be self-consistent.
+// A 32-bit count read from a fuzz input at `offset` (little- or big-endian), used as the size of
+// the fixed point cloud when it is small (<= 4096), so inputs get past the count check; 3
+// otherwise.
+inline int32_t SmallHeaderCount(const uint8_t* data, size_t size, size_t offset, bool big_endian) {
+  if (size < offset + 4) return 3;
+  const uint8_t* p = data + offset;
+  const uint32_t n = big_endian
+                         ? uint32_t{p[0]} << 24 | uint32_t{p[1]} << 16 | uint32_t{p[2]} << 8 | p[3]
+                         : uint32_t{p[3]} << 24 | uint32_t{p[2]} << 16 | uint32_t{p[1]} << 8 | p[0];
+  return n <= 4096 ? static_cast<int32_t>(n) : 3;
+}
+
 inline void CheckAnimationShape(const Animation& a) {
   FAMC_FUZZ_CHECK(a.vertex_count >= 0 && a.frame_count >= 0);
   FAMC_FUZZ_CHECK(a.positions.size() ==
