@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "bench_point.h"
+#include "draco_codec.h"
 #include "famc/animation.h"
 #include "famc/status.h"
 
@@ -31,10 +32,9 @@ struct SweepConfig {
 };
 
 // Draco, every frame an independent mesh file (connectivity in every frame, as a user shipping
-// one .drc per frame would). kSequential keeps the vertex order; kEdgebreaker (speed 0, i.e.
-// draco_encoder -cl 10) reorders vertices, and the decoded points are mapped back to input
-// vertices through a map learnt once per sequence (the traversal only depends on connectivity).
-enum class DracoMethod { kSequential, kEdgebreaker };
+// one .drc per frame would). For kEdgebreaker the decoded points are mapped back to input
+// vertices through the exact map of LearnDracoPointMap (learnt once per sequence with a vertex-id
+// attribute that is not in the measured streams; checked at every swept bit count).
 StatusOr<std::vector<BenchPoint>> RunDraco(const Animation& animation, DracoMethod method,
                                            const SweepConfig& config);
 

@@ -8,6 +8,7 @@
 
 #include "famc/animation.h"
 #include "famc/metrics.h"
+#include "famc/options.h"
 #include "famc/status.h"
 
 namespace famc::bench {
@@ -23,8 +24,10 @@ struct BenchPoint {
   double bpfv = 0;     // 8 * bytes / (V * F)
   double kg = 0;
   double sted = 0, sted_s = 0, sted_t = 0;
-  double encode_seconds = 0;  // whole sequence
-  double decode_seconds = 0;  // whole sequence, to float positions in the input's vertex order
+  double encode_seconds = 0;    // whole sequence
+  double decode_seconds = 0;    // whole sequence, to float positions in the input's vertex order
+  int bits = 0;                 // quantisation bits of the Draco / meshopt / zstd points
+  EncoderOptions famc_options;  // the FAMC points' encoder options
 
   double EncodeFps() const { return encode_seconds > 0 ? frames / encode_seconds : 0; }
   double DecodeFps() const { return decode_seconds > 0 ? frames / decode_seconds : 0; }

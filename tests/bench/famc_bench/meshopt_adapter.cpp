@@ -119,6 +119,7 @@ StatusOr<std::vector<BenchPoint>> RunMeshopt(const Animation& animation, Meshopt
     point.sequence = animation.name;
     point.codec = codec;
     point.setting = "bits=" + std::to_string(bits);
+    point.bits = bits;
     FAMC_RETURN_IF_ERROR(FinishPoint(animation, std::move(decoded), stream.Bytes(), point));
     points.push_back(point);
   }

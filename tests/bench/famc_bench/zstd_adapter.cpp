@@ -106,6 +106,7 @@ StatusOr<std::vector<BenchPoint>> RunZstdDelta(const Animation& animation,
     point.sequence = animation.name;
     point.codec = "zstd-delta";
     point.setting = "bits=" + std::to_string(bits) + " level=" + std::to_string(config.zstd_level);
+    point.bits = bits;
     const uint64_t bytes = compressed.size() + GridQuantizer::kHeaderBytes + 12;  // + V, F, T
     FAMC_RETURN_IF_ERROR(FinishPoint(animation, std::move(decoded), bytes, point));
     points.push_back(point);

@@ -8,9 +8,11 @@
 #include <sstream>
 
 #include "adapters.h"
+#include "famc/io.h"
 #include "grid_quantizer.h"
 #include "report.h"
 #include "synthetic.h"
+#include "test_data.h"
 
 namespace famc::bench {
 namespace {
@@ -78,6 +80,79 @@ TEST(Adapters, DracoSequentialErrorFallsWithBits) {
   EXPECT_GT((*points)[0].kg, (*points)[2].kg);
   EXPECT_LT((*points)[2].kg, 0.05);
   EXPECT_LT((*points)[0].bytes, (*points)[2].bytes);
+}
+
+// Two 6x6 grids whose vertices coincide in frame 0 and move apart later: nearest-position matching
+// cannot tell them apart, the id attribute can.
+Animation TwoCoincidentSheets() {
+  constexpr int n = 6, frames = 8;
+  Animation a;
+  a.name = "coincident";
+  a.vertex_count = 2 * n * n;
+  a.frame_count = frames;
+  for (int c = 0; c < 2; ++c)
+    for (int i = 0; i + 1 < n; ++i)
+      for (int j = 0; j + 1 < n; ++j) {
+        const int32_t v = c * n * n + i * n + j;
+        a.triangles.push_back({v, v + 1, v + n});
+        a.triangles.push_back({v + 1, v + n + 1, v + n});
+      }
+  for (int f = 0; f < frames; ++f)
+    for (int c = 0; c < 2; ++c)
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+          const float lift = (c == 0 ? 1.0f : -1.0f) * 0.1f * f * (1 + i + j);
+          a.positions.insert(a.positions.end(), {float(i), float(j), lift});
+        }
+  return a;
+}
+
+TEST(DracoPointMap, IsExactOnCoincidentVerticesInTwoComponents) {
+  const Animation a = TwoCoincidentSheets();
+  ASSERT_TRUE(a.Validate().ok());
+  auto map = LearnDracoPointMap(a);
+  ASSERT_TRUE(map.ok()) << map.status().ToString();
+  ASSERT_EQ(map->vertex_of_point.size(), size_t(a.vertex_count));
+  std::vector<int32_t> sorted = map->vertex_of_point;
+  std::sort(sorted.begin(), sorted.end());
+  for (int32_t v = 0; v < a.vertex_count; ++v) EXPECT_EQ(sorted[v], v);
+  EXPECT_EQ(map->point_triangles.size(), a.triangles.size() * 3);
+  for (int bits : {8, 14}) EXPECT_TRUE(CheckDracoPointMap(a, *map, bits).ok()) << bits;
+}
+
+TEST(DracoPointMap, EdgebreakerErrorMatchesSequentialOnCoincidentVertices) {
+  SweepConfig config = FastConfig();
+  config.draco_bits = {14};
+  auto eb = RunDraco(TwoCoincidentSheets(), DracoMethod::kEdgebreaker, config);
+  auto seq = RunDraco(TwoCoincidentSheets(), DracoMethod::kSequential, config);
+  ASSERT_TRUE(eb.ok()) << eb.status().ToString();
+  ASSERT_TRUE(seq.ok()) << seq.status().ToString();
+  EXPECT_LT(eb->front().kg, 0.05);
+  EXPECT_NEAR(eb->front().kg, seq->front().kg, 0.5 * seq->front().kg + 1e-3);
+}
+
+TEST(DracoPointMap, RejectsAStreamWhoseTrianglesDiffer) {
+  const Animation a = TwoCoincidentSheets();
+  auto map = LearnDracoPointMap(a);
+  ASSERT_TRUE(map.ok()) << map.status().ToString();
+  std::swap(map->point_triangles[0], map->point_triangles[3]);
+  EXPECT_FALSE(CheckDracoPointMap(a, *map, 12).ok());
+}
+
+TEST(DracoPointMap, IsExactOnChickenCrossing) {
+  FAMC_REQUIRE_SHARED_SEQUENCE(path, "chicken-crossing");
+  auto read = ReadAnimation(path);
+  ASSERT_TRUE(read.ok()) << read.status().ToString();
+  const Animation a = SubAnimation(*read, 0, 2);
+  auto map = LearnDracoPointMap(a);
+  ASSERT_TRUE(map.ok()) << map.status().ToString();
+  EXPECT_GE(map->vertex_of_point.size(), size_t(a.vertex_count));
+  EXPECT_TRUE(CheckDracoPointMap(a, *map, 11).ok());
+  SweepConfig config = FastConfig();
+  config.draco_bits = {14};
+  auto eb = RunDraco(a, DracoMethod::kEdgebreaker, config);
+  ASSERT_TRUE(eb.ok()) << eb.status().ToString();
+  EXPECT_LT(eb->front().kg, 0.1);
 }
 
 TEST(Adapters, DracoEdgebreakerMapsPointsBackToInputVertices) {
