@@ -56,6 +56,9 @@ std::vector<float> HeatmapValues(const EncodeOutcome& outcome, HeatmapQuantity q
 ScalarRange HeatmapRange(const EncodeOutcome& outcome, const HeatmapSettings& settings, int frame);
 // The colour bar title with units, e.g. "Displacement |p - p̂| / bbox diagonal".
 QString HeatmapTitle(HeatmapQuantity quantity);
+// The blue-to-red colour of the heatmap at `t` in [0, 1] (clamped; 0 = blue, 1 = red, swapped
+// when `reversed`): the same HSV hue ramp 0.667 -> 0 as the views' lookup table.
+QColor HeatmapColour(double t, bool reversed = false);
 // A distinct colour for cluster `id` (golden-ratio hue steps; deterministic).
 QColor ClusterColour(int32_t id);
 
