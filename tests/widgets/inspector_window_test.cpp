@@ -142,11 +142,11 @@ class InspectorWindowTest : public QObject {
   void geometryIsPersisted() {
     {
       InspectorWindow window(FixedLoader(famc::NotFoundError("unused")));
-      QVERIFY(famc::testing::ShowAndWait(window, QSize(777, 555)));
+      QVERIFY(famc::testing::ShowAndWait(window, QSize(1011, 611)));
       window.close();
     }
     InspectorWindow again(FixedLoader(famc::NotFoundError("unused")));
-    QCOMPARE(again.size(), QSize(777, 555));
+    QCOMPARE(again.size(), QSize(1011, 611));
   }
 };
 

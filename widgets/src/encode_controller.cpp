@@ -14,6 +14,7 @@
 
 #include "famc/decoder.h"
 #include "famc/progress.h"
+#include "famc/rate_control.h"
 
 namespace famc::widgets {
 
@@ -77,14 +78,33 @@ void LowerThisThreadsPriority() {
 #endif
 }
 
+// Encodes with fixed options, or through the rate control when target_bpfv > 0 (then the
+// outcome's options are the chosen ones).
+StatusOr<EncodeResult> EncodeForOutcome(Encoder& encoder, EncodeOutcome& outcome,
+                                        double target_bpfv, const ProgressContext& progress) {
+  if (target_bpfv <= 0) return encoder.Encode(outcome.options, progress);
+  RateControlOptions rate_control;
+  rate_control.target_bpfv = target_bpfv;
+  rate_control.sweep.base = outcome.options;
+  rate_control.sweep.measure_sted = false;
+  StatusOr<RateControlResult> chosen = EncodeAtTargetRate(encoder, rate_control, progress);
+  if (!chosen.ok()) return chosen.status();
+  outcome.options = chosen->best.options;
+  outcome.options.threads = rate_control.sweep.base.threads;
+  outcome.target_bpfv = target_bpfv;
+  outcome.rate_candidates = chosen->candidates;
+  return std::move(chosen->encoded);
+}
+
 StatusOr<std::shared_ptr<EncodeOutcome>> RunJob(Encoder& encoder, const Animation& original,
-                                                const EncoderOptions& options,
+                                                const EncoderOptions& options, double target_bpfv,
                                                 std::shared_ptr<const CancellationToken> cancel,
                                                 QPointer<EncodeController> target) {
   auto outcome = std::make_shared<EncodeOutcome>();
   outcome->options = options;
   ProgressContext encode_progress{ProgressForwarder(target, 0.0, 0.8), cancel};
-  StatusOr<EncodeResult> encoded = encoder.Encode(options, encode_progress);
+  StatusOr<EncodeResult> encoded =
+      EncodeForOutcome(encoder, *outcome, target_bpfv, encode_progress);
   if (!encoded.ok()) return encoded.status();
   outcome->stats = encoded->stats;
   outcome->bytes = std::move(encoded->bytes);
@@ -139,12 +159,12 @@ void EncodeController::setOriginal(std::shared_ptr<const Animation> original) {
   last_result_.reset();
 }
 
-int64_t EncodeController::requestEncode(const EncoderOptions& options) {
+int64_t EncodeController::requestEncode(const EncoderOptions& options, double target_bpfv) {
   if (!original_) return 0;
   EncoderOptions run = options;
   if (run.threads == 0) run.threads = std::max(1, QThread::idealThreadCount() - 1);
   const int64_t id = next_request_id_++;
-  queued_ = std::make_pair(id, run);
+  queued_ = Request{id, run, target_bpfv};
   if (watcher_.isRunning()) {
     if (running_cancel_) running_cancel_->Cancel();  // OnJobFinished starts the queued one
   } else {
@@ -162,7 +182,7 @@ bool EncodeController::isBusy() const { return watcher_.isRunning() || queued_.h
 
 void EncodeController::StartQueued() {
   if (!queued_ || !encoder_ || watcher_.isRunning()) return;
-  const auto [id, options] = *queued_;
+  const auto [id, options, target_bpfv] = *queued_;
   queued_.reset();
   running_cancel_ = std::make_shared<CancellationToken>();
   std::shared_ptr<const CancellationToken> cancel = running_cancel_;
@@ -177,7 +197,7 @@ void EncodeController::StartQueued() {
     result->generation = generation;
     result->request_id = id;
     try {
-      result->outcome = RunJob(*encoder, *original, options, cancel, self);
+      result->outcome = RunJob(*encoder, *original, options, target_bpfv, cancel, self);
     } catch (const std::exception& e) {
       result->outcome = InternalError(std::string("re-encode failed: ") + e.what());
     } catch (...) {

@@ -2,6 +2,7 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -64,6 +65,16 @@ EncodePanel::EncodePanel(QWidget* parent) : QWidget(parent) {
   clusters_->setSpecialValueText(tr("auto (threshold)"));
   form->addRow(tr("Clusters"), clusters_);
   connect(clusters_, &QSpinBox::valueChanged, this, &EncodePanel::EmitChanged);
+  threshold_ = new QDoubleSpinBox(quantisation);
+  threshold_->setObjectName("thresholdSpinBox");
+  threshold_->setDecimals(4);
+  threshold_->setRange(0.0001, 0.1);
+  threshold_->setSingleStep(0.0005);
+  threshold_->setToolTip(
+      tr("Segmentation stops when the cheapest collapse's relative RMS error exceeds this "
+         "(fraction of the key frame's bounding-box diagonal)."));
+  form->addRow(tr("Threshold"), threshold_);
+  connect(threshold_, &QDoubleSpinBox::valueChanged, this, &EncodePanel::EmitChanged);
   residual_mode_ = new QComboBox(quantisation);
   residual_mode_->setObjectName("residualModeBox");
   residual_mode_->addItem(tr("DCT along time"), static_cast<int>(ResidualMode::kDct));
@@ -71,6 +82,29 @@ EncodePanel::EncodePanel(QWidget* parent) : QWidget(parent) {
   form->addRow(tr("Residual mode"), residual_mode_);
   connect(residual_mode_, &QComboBox::currentIndexChanged, this, &EncodePanel::EmitChanged);
   layout->addWidget(quantisation);
+
+  target_group_ = new QGroupBox(tr("Target rate (rate control)"), this);
+  target_group_->setObjectName("targetRateGroup");
+  target_group_->setCheckable(true);
+  target_group_->setChecked(false);
+  auto* target_form = new QFormLayout(target_group_);
+  target_bpfv_ = new QDoubleSpinBox(target_group_);
+  target_bpfv_->setObjectName("targetBpfvSpinBox");
+  target_bpfv_->setDecimals(2);
+  target_bpfv_->setRange(0.05, 64.0);
+  target_bpfv_->setSingleStep(0.1);
+  target_bpfv_->setValue(2.0);
+  target_bpfv_->setSuffix(tr(" bpfv"));
+  target_bpfv_->setToolTip(
+      tr("Whole-file rate, key frame included. The encoder chooses the "
+         "clusters, qt, qw, qr and residual mode with the lowest KG."));
+  target_form->addRow(tr("At most"), target_bpfv_);
+  layout->addWidget(target_group_);
+  connect(target_group_, &QGroupBox::toggled, this, [this] {
+    UpdateEnabledControls();
+    EmitChanged();
+  });
+  connect(target_bpfv_, &QDoubleSpinBox::valueChanged, this, &EncodePanel::EmitChanged);
 
   auto* improvements = new QGroupBox(tr("Improvements (Petřík && Váša)"), this);
   auto* list = new QVBoxLayout(improvements);
@@ -111,6 +145,7 @@ EncoderOptions EncodePanel::options() const {
   result.qw = spins_[1]->value();
   result.qr = spins_[2]->value();
   result.target_clusters = clusters_->value();
+  result.threshold = threshold_->value();
   result.residual_mode = static_cast<ResidualMode>(residual_mode_->currentData().toInt());
   std::array<bool*, 5> fields = ImprovementFields(result.improvements);
   for (size_t i = 0; i < fields.size(); ++i) *fields[i] = improvements_[i]->isChecked();
@@ -125,15 +160,41 @@ void EncodePanel::setOptions(const EncoderOptions& options) {
     spins_[i]->setValue(bits[i]);  // the slider follows through the connection
   }
   clusters_->setValue(options.target_clusters);
+  threshold_->setValue(options.threshold);
   residual_mode_->setCurrentIndex(
       std::max(0, residual_mode_->findData(static_cast<int>(options.residual_mode))));
   Improvements improvements = options.improvements;
   std::array<bool*, 5> fields = ImprovementFields(improvements);
   for (size_t i = 0; i < fields.size(); ++i) improvements_[i]->setChecked(*fields[i]);
   updating_ = false;
+  UpdateEnabledControls();
+}
+
+double EncodePanel::targetBpfv() const {
+  return target_group_->isChecked() ? target_bpfv_->value() : 0.0;
+}
+
+void EncodePanel::setTargetBpfv(double bpfv) {
+  updating_ = true;
+  target_group_->setChecked(bpfv > 0);
+  if (bpfv > 0) target_bpfv_->setValue(bpfv);
+  updating_ = false;
+  UpdateEnabledControls();
+}
+
+void EncodePanel::UpdateEnabledControls() {
+  const bool manual = !target_group_->isChecked();
+  for (size_t i = 0; i < sliders_.size(); ++i) {
+    sliders_[i]->setEnabled(manual);
+    spins_[i]->setEnabled(manual);
+  }
+  clusters_->setEnabled(manual);
+  residual_mode_->setEnabled(manual);
+  threshold_->setEnabled(manual && clusters_->value() == 0);
 }
 
 void EncodePanel::EmitChanged() {
+  UpdateEnabledControls();
   if (!updating_) emit optionsChanged(options());
 }
 

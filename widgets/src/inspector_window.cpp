@@ -41,6 +41,8 @@ namespace {
 
 constexpr const char* kGeometryKey = "inspector/geometry";
 constexpr const char* kSplitterKey = "inspector/splitter";
+constexpr const char* kDockStateKey = "inspector/docks";
+constexpr const char* kViewModeKey = "inspector/viewMode";
 
 QWidget* TitledPanel(QLabel* title, QWidget* body, QWidget* parent) {
   auto* panel = new QWidget(parent);
@@ -118,8 +120,10 @@ InspectorWindow::InspectorWindow(AnimationLoader loader, QWidget* parent)
           &InspectorWindow::OnLoadFinished);
   CreateEncodeDocks();
   CreateActions();
+  setAcceptDrops(true);
   resize(1280, 760);
   RestoreSettings();
+  RebuildRecentMenu();
 }
 
 InspectorWindow::~InspectorWindow() {
@@ -157,8 +161,9 @@ void InspectorWindow::CreateEncodeDocks() {
           &HeatmapPresenter::setFrame);
   connect(rd_chart_, &RdChart::computeRequested, this,
           [this] { rd_chart_->compute(encode_panel_->options()); });
-  connect(encode_panel_, &EncodePanel::optionsChanged, this,
-          [this](const EncoderOptions& options) { encode_controller_->requestEncode(options); });
+  connect(encode_panel_, &EncodePanel::optionsChanged, this, [this](const EncoderOptions& options) {
+    encode_controller_->requestEncode(options, encode_panel_->targetBpfv());
+  });
   connect(encode_controller_, &EncodeController::encodeStarted, this, [this] {
     encode_progress_->setValue(0);
     encode_progress_->setVisible(true);
@@ -209,36 +214,16 @@ void InspectorWindow::OnEncodeResult() {
   heatmap_presenter_->setFrame(timeline_->frame());
   heatmap_presenter_->setOutcome(outcome);
   rd_chart_->setCurrentPoint(outcome->stats.bpfv_no_key, outcome->measures.kg);
-  encode_status_->setText(tr("Encoded in %1 ms").arg(outcome->stats.seconds * 1000, 0, 'f', 0));
-}
-
-void InspectorWindow::CreateActions() {
-  QMenu* file = menuBar()->addMenu(tr("&File"));
-  QAction* open_file =
-      file->addAction(tr("&Open File..."), this, &InspectorWindow::showOpenFileDialog);
-  open_file->setShortcut(QKeySequence::Open);
-  QAction* open_folder =
-      file->addAction(tr("Open &Folder..."), this, &InspectorWindow::showOpenFolderDialog);
-  open_folder->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
-  file->addAction(tr("&Export Screenshot..."), this, &InspectorWindow::showExportScreenshotDialog);
-  file->addSeparator();
-  QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
-  quit->setShortcut(QKeySequence::Quit);
-
-  QMenu* view = menuBar()->addMenu(tr("&View"));
-  QAction* reset = view->addAction(tr("&Reset Camera"), this, &InspectorWindow::resetCamera);
-  reset->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
-
-  // Window-wide shortcuts: they win over the focused view's own key handling.
-  QMenu* playback = menuBar()->addMenu(tr("&Playback"));
-  QAction* play = playback->addAction(tr("Play / Pause"), timeline_, &TimelineWidget::togglePlay);
-  play->setShortcut(QKeySequence(Qt::Key_Space));
-  QAction* next = playback->addAction(tr("Next Frame"), timeline_, &TimelineWidget::stepForward);
-  next->setShortcut(QKeySequence(Qt::Key_Right));
-  QAction* previous =
-      playback->addAction(tr("Previous Frame"), timeline_, &TimelineWidget::stepBackward);
-  previous->setShortcut(QKeySequence(Qt::Key_Left));
-  for (QAction* action : {play, next, previous}) action->setShortcutContext(Qt::WindowShortcut);
+  if (outcome->target_bpfv > 0) {
+    // Show the parameters the rate control chose (the controls are disabled meanwhile).
+    encode_panel_->setOptions(outcome->options);
+    encode_status_->setText(tr("Rate control: %1 candidates in %2 s (target %3 bpfv)")
+                                .arg(outcome->rate_candidates)
+                                .arg(outcome->stats.seconds, 0, 'f', 1)
+                                .arg(outcome->target_bpfv, 0, 'f', 2));
+  } else {
+    encode_status_->setText(tr("Encoded in %1 ms").arg(outcome->stats.seconds * 1000, 0, 'f', 0));
+  }
 }
 
 Status InspectorWindow::setOriginal(const Animation& animation) {
@@ -256,12 +241,13 @@ Status InspectorWindow::setOriginal(std::shared_ptr<const Animation> animation) 
   const QString name = QString::fromStdString(animation->name);
   setWindowTitle(name.isEmpty() ? tr("FAMC Inspector") : tr("FAMC Inspector - %1").arg(name));
   info_label_->setText(Describe(*animation));
-  resetCamera();
+  if (!keep_camera_on_load_) resetCamera();
   readouts_->clear();
   heatmap_presenter_->setOutcome(nullptr);
   rd_chart_->setOriginal(animation);
   encode_controller_->setOriginal(animation);
-  encode_controller_->requestEncode(encode_panel_->options());
+  encode_controller_->requestEncode(encode_panel_->options(), encode_panel_->targetBpfv());
+  ApplyViewMode();
   return Status::Ok();
 }
 
@@ -339,6 +325,7 @@ void InspectorWindow::OnLoadFinished() {
     if (animation.name.empty()) animation.name = QFileInfo(path).fileName().toStdString();
     status = setOriginal(std::make_shared<const Animation>(std::move(animation)));
   }
+  keep_camera_on_load_ = false;
   if (!status.ok()) {
     const QString message = QString::fromStdString(status.ToString());
     info_label_->setText(original_view_->animation() ? Describe(*original_view_->animation())
@@ -348,6 +335,8 @@ void InspectorWindow::OnLoadFinished() {
     return;
   }
   current_path_ = path;
+  recent_files_.add(path);
+  RebuildRecentMenu();
   emit loadFinished(true, path, QString());
 }
 
@@ -361,18 +350,6 @@ void InspectorWindow::ShowError(const QString& title, const QString& message) {
 void InspectorWindow::resetCamera() {
   std::array<AnimationView*, 2> views = {original_view_, decoded_view_};
   ResetCameraToAnimations(views);
-}
-
-void InspectorWindow::showOpenFileDialog() {
-  const QString path = QFileDialog::getOpenFileName(
-      this, tr("Open Animation"), QString(),
-      tr("Animations (*.obj *.off *.ply *.wrl *.pc2 *.mdd);;All files (*)"));
-  if (!path.isEmpty()) openPath(path);
-}
-
-void InspectorWindow::showOpenFolderDialog() {
-  const QString path = QFileDialog::getExistingDirectory(this, tr("Open Folder of Frames"));
-  if (!path.isEmpty()) openPath(path);
 }
 
 QImage InspectorWindow::screenshot() {
@@ -413,25 +390,6 @@ Status InspectorWindow::exportScreenshot(const QString& png_path, ScreenshotView
   return SaveScreenshot(image, ScreenshotSidecar(context), png_path);
 }
 
-void InspectorWindow::showExportScreenshotDialog() {
-  bool ok = false;
-  const QString views = QInputDialog::getItem(this, tr("Export Screenshot"), tr("Views"),
-                                              {"both", "original", "decoded"}, 0, false, &ok);
-  if (!ok) return;
-  const QString scale = QInputDialog::getItem(this, tr("Export Screenshot"), tr("Scale"),
-                                              {"1", "2", "4"}, 0, false, &ok);
-  if (!ok) return;
-  const QString path = QFileDialog::getSaveFileName(this, tr("Export Screenshot"), QString(),
-                                                    tr("PNG images (*.png)"));
-  if (path.isEmpty()) return;
-  const Status status = exportScreenshot(path, ParseScreenshotViews(views).value(), scale.toInt());
-  if (status.ok()) {
-    encode_status_->setText(tr("Saved %1").arg(path));
-  } else {
-    ShowError(tr("Cannot export the screenshot"), QString::fromStdString(status.ToString()));
-  }
-}
-
 void InspectorWindow::closeEvent(QCloseEvent* event) {
   SaveSettings();
   QMainWindow::closeEvent(event);
@@ -441,13 +399,21 @@ void InspectorWindow::SaveSettings() const {
   QSettings settings;
   settings.setValue(kGeometryKey, saveGeometry());
   settings.setValue(kSplitterKey, splitter_->saveState());
+  settings.setValue(kDockStateKey, saveState());
+  settings.setValue(kViewModeKey, static_cast<int>(view_mode_));
 }
 
 void InspectorWindow::RestoreSettings() {
   QSettings settings;
+  // Dock layout first: restoreState() may resize the window, the stored geometry wins.
+  if (settings.contains(kDockStateKey)) restoreState(settings.value(kDockStateKey).toByteArray());
   if (settings.contains(kGeometryKey)) restoreGeometry(settings.value(kGeometryKey).toByteArray());
   if (settings.contains(kSplitterKey))
     splitter_->restoreState(settings.value(kSplitterKey).toByteArray());
+  const int mode = settings.value(kViewModeKey, 0).toInt();
+  if (mode >= 0 && mode <= static_cast<int>(ViewMode::kOverlay)) {
+    setViewMode(static_cast<ViewMode>(mode));
+  }
 }
 
 }  // namespace famc::widgets

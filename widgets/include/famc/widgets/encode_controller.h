@@ -43,6 +43,8 @@ struct EncodeOutcome {
   double decode_seconds = 0;                 // wall time of Decode(bytes)
   double measure_seconds = 0;                // wall time of AnalyzeError
   int64_t request_id = 0;                    // the requestEncode() call this answers
+  double target_bpfv = 0;   // the rate-control target (whole file), 0 when options were fixed
+  int rate_candidates = 0;  // encodes the rate control evaluated (0 without rate control)
 };
 
 class EncodeController : public QObject {
@@ -60,7 +62,10 @@ class EncodeController : public QObject {
 
   // Encodes the original with `options` in the background; returns the request id (0 when no
   // original is set, nothing done). options.threads == 0 uses all cores but one (at least one).
-  int64_t requestEncode(const EncoderOptions& options);
+  // target_bpfv > 0 runs the rate control instead (famc::EncodeAtTargetRate with `options` as
+  // the base: improvements, key bits): the outcome's options are the ones it chose, and a target
+  // no parameters reach fails with encodeFailed (the last result stays).
+  int64_t requestEncode(const EncoderOptions& options, double target_bpfv = 0);
   // Cancels the running job and drops the queued request.
   void cancel();
 
@@ -87,7 +92,12 @@ class EncodeController : public QObject {
   std::shared_ptr<Encoder> encoder_;
   int64_t generation_ = 0;  // bumped by setOriginal: results of older generations are dropped
   int64_t next_request_id_ = 1;
-  std::optional<std::pair<int64_t, EncoderOptions>> queued_;
+  struct Request {
+    int64_t id = 0;
+    EncoderOptions options;
+    double target_bpfv = 0;
+  };
+  std::optional<Request> queued_;
   std::shared_ptr<CancellationToken> running_cancel_;
   std::shared_ptr<const EncodeOutcome> last_result_;
   QThreadPool pool_;  // one thread, niced below the GUI thread

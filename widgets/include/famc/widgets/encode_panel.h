@@ -2,9 +2,14 @@
 //
 // A slider with a spin box for each quantisation bit count (qt 1..24, qw 1..20, qr 0..24, qr 0
 // meaning no residuals), a spin box for the cluster count (0 = chosen by the segmentation
-// threshold), a residual-mode combo box, one check box per improvement of the paper (3.1 .. 3.5)
-// and Original / Improved preset buttons. Every user change emits optionsChanged() once with the
-// full options; setOptions() updates the controls without emitting. GUI thread only.
+// threshold), the segmentation threshold (relative RMS, enabled while the cluster count is
+// "auto"), a residual-mode combo box, one check box per improvement of the paper (3.1 .. 3.5),
+// Original / Improved preset buttons and a checkable "Target rate" group with a bpfv spin box
+// (whole file, key frame included): while it is checked the encoder's rate control chooses the
+// cluster count, qt, qw, qr and residual mode (famc::EncodeAtTargetRate), so those controls are
+// disabled and show the chosen values once the window calls setOptions() with them. Every user
+// change emits optionsChanged() once with the full options; setOptions() and setTargetBpfv()
+// update the controls without emitting. GUI thread only.
 #pragma once
 
 #include <QWidget>
@@ -14,6 +19,8 @@
 
 class QCheckBox;
 class QComboBox;
+class QDoubleSpinBox;
+class QGroupBox;
 class QPushButton;
 class QSlider;
 class QSpinBox;
@@ -31,6 +38,10 @@ class EncodePanel : public QWidget {
   EncoderOptions options() const;
   // Shows `options` (values clamped to the controls' ranges); emits nothing.
   void setOptions(const EncoderOptions& options);
+  // The target rate in bits per frame and vertex (whole file), or 0 while rate control is off.
+  double targetBpfv() const;
+  // Checks the rate-control group with `bpfv` (> 0) or unchecks it (<= 0); emits nothing.
+  void setTargetBpfv(double bpfv);
 
   QSlider* qtSlider() const { return sliders_[0]; }
   QSlider* qwSlider() const { return sliders_[1]; }
@@ -39,7 +50,10 @@ class EncodePanel : public QWidget {
   QSpinBox* qwSpinBox() const { return spins_[1]; }
   QSpinBox* qrSpinBox() const { return spins_[2]; }
   QSpinBox* clusterSpinBox() const { return clusters_; }
+  QDoubleSpinBox* thresholdSpinBox() const { return threshold_; }
   QComboBox* residualModeBox() const { return residual_mode_; }
+  QGroupBox* targetRateGroup() const { return target_group_; }
+  QDoubleSpinBox* targetBpfvSpinBox() const { return target_bpfv_; }
   // In paper order: 3.1 closest virtual edges, 3.2 neighbour inclusion, 3.3 sum-to-one weights,
   // 3.4 one minus w0, 3.5 cross product.
   QCheckBox* improvementBox(int index) const { return improvements_.at(index); }
@@ -51,12 +65,16 @@ class EncodePanel : public QWidget {
 
  private:
   void EmitChanged();
+  void UpdateEnabledControls();
 
   EncoderOptions base_;
   bool updating_ = false;
   std::array<QSlider*, 3> sliders_{};
   std::array<QSpinBox*, 3> spins_{};
   QSpinBox* clusters_ = nullptr;
+  QDoubleSpinBox* threshold_ = nullptr;
+  QGroupBox* target_group_ = nullptr;
+  QDoubleSpinBox* target_bpfv_ = nullptr;
   QComboBox* residual_mode_ = nullptr;
   std::array<QCheckBox*, 5> improvements_{};
   QPushButton* original_preset_ = nullptr;

@@ -16,14 +16,20 @@
 
 #include <QFutureWatcher>
 #include <QMainWindow>
+#include <array>
 #include <memory>
 
 #include "famc/animation.h"
 #include "famc/status.h"
 #include "famc/widgets/animation_loader.h"
+#include "famc/widgets/decoded_export.h"
+#include "famc/widgets/recent_files.h"
 #include "famc/widgets/screenshot_export.h"
 
 class QDockWidget;
+class QDragEnterEvent;
+class QDropEvent;
+class QMenu;
 class QLabel;
 class QProgressBar;
 class QSplitter;
@@ -42,6 +48,12 @@ class HeatmapPresenter;
 class RdChart;
 class ReadoutsPanel;
 class TimelineWidget;
+
+enum class ViewMode {
+  kSideBySide,  // original left, decoded right
+  kFlip,        // one view at a time; flipViews() swaps original and decoded (A/B)
+  kOverlay,     // the decoded view alone, the original drawn over it as edges
+};
 
 class InspectorWindow : public QMainWindow {
   Q_OBJECT
@@ -72,6 +84,15 @@ class InspectorWindow : public QMainWindow {
   // Renders `views` (side by side for kBoth) at `scale` (1, 2 or 4) and writes `png_path` plus
   // its JSON sidecar (input, parameters, frame, camera, colour range, measures), atomically.
   Status exportScreenshot(const QString& png_path, ScreenshotViews views, int scale);
+  // Writes the last encode result (decoded animation or .famc stream) to `path`; refuses to
+  // overwrite the input. InvalidArgument before the first encode result.
+  Status exportDecoded(const QString& path, DecodedExportFormat format);
+
+  void setViewMode(ViewMode mode);
+  ViewMode viewMode() const { return view_mode_; }
+  // In kFlip mode: true while the decoded side is the one shown.
+  bool flipShowsDecoded() const { return flip_shows_decoded_; }
+  RecentFiles& recentFiles() { return recent_files_; }
 
   AnimationView* originalView() const { return original_view_; }
   AnimationView* decodedView() const { return decoded_view_; }
@@ -92,6 +113,15 @@ class InspectorWindow : public QMainWindow {
   void showOpenFileDialog();
   void showOpenFolderDialog();
   void showExportScreenshotDialog();
+  void showExportDecodedDialog();
+  // Opens the shown path again (keeping the camera); does nothing without one.
+  void reload();
+  // kFlip: swaps the shown side; other modes: switches to kFlip showing the decoded side.
+  void flipViews();
+  // Stores the shared camera's pose in QSettings / moves the camera to the stored pose (returns
+  // false when none is stored or it is invalid).
+  void saveViewpoint();
+  bool restoreViewpoint();
 
  signals:
   // ok: the animation at `path` is shown; otherwise `message` is the Status text shown.
@@ -99,10 +129,17 @@ class InspectorWindow : public QMainWindow {
 
  protected:
   void closeEvent(QCloseEvent* event) override;
+  void dragEnterEvent(QDragEnterEvent* event) override;
+  void dropEvent(QDropEvent* event) override;
 
  private:
   struct LoadResult;
   void CreateActions();
+  void CreateFileMenu();
+  void CreateViewMenu();
+  void CreatePlaybackMenu();
+  void RebuildRecentMenu();
+  void ApplyViewMode();
   void CreateEncodeDocks();
   QDockWidget* AddDock(const QString& title, const char* name, QWidget* body,
                        Qt::DockWidgetArea area);
@@ -129,6 +166,12 @@ class InspectorWindow : public QMainWindow {
   HeatmapPanel* heatmap_panel_;
   HeatmapPresenter* heatmap_presenter_;
   RdChart* rd_chart_;
+  QMenu* recent_menu_ = nullptr;
+  std::array<QAction*, 3> view_mode_actions_{};
+  RecentFiles recent_files_;
+  ViewMode view_mode_ = ViewMode::kSideBySide;
+  bool flip_shows_decoded_ = true;
+  bool keep_camera_on_load_ = false;
   QString current_path_;
   QString loading_path_;
   std::shared_ptr<CancellationToken> cancel_;

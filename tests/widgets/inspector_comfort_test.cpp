@@ -1,0 +1,221 @@
+// InspectorWindow: view modes, viewpoints, reload, recent files, drag and drop, settings.
+#include <vtkCamera.h>
+
+#include <QApplication>
+#include <QMenu>
+#include <QMimeData>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QUrl>
+
+#include "famc/widgets/animation_view.h"
+#include "famc/widgets/inspector_window.h"
+#include "famc/widgets/recent_files.h"
+#include "famc/widgets/viewpoint.h"
+#include "gui_test_support.h"
+
+using famc::widgets::InspectorWindow;
+using famc::widgets::ViewMode;
+
+class InspectorComfortTest : public QObject {
+  Q_OBJECT
+
+ private:
+  famc::Animation sphere_ = famc::testing::MakeRipplingSphere();
+
+  famc::widgets::AnimationLoader SphereLoader() {
+    famc::Animation animation = sphere_;
+    return [animation](const std::filesystem::path&, const famc::ProgressContext&) {
+      return famc::StatusOr<famc::Animation>(animation);
+    };
+  }
+
+  static bool Load(InspectorWindow& window, const QString& path) {
+    QSignalSpy finished(&window, &InspectorWindow::loadFinished);
+    if (!window.openPath(path)) return false;
+    return finished.wait(10000) && finished.at(0).at(0).toBool();
+  }
+
+  static bool IsShown(famc::widgets::AnimationView* view) {
+    return view->parentWidget()->isVisible();
+  }
+
+ private slots:
+  void init() {
+    QApplication::setOrganizationName("famc-tests");
+    QApplication::setApplicationName("inspector-comfort-test");
+    QSettings().clear();
+  }
+
+  void sideBySideShowsBothViews() {
+    InspectorWindow window(SphereLoader());
+    QVERIFY(famc::testing::ShowAndWait(window, QSize(900, 500)));
+    QVERIFY(window.setOriginal(sphere_).ok());
+    QCOMPARE(window.viewMode(), ViewMode::kSideBySide);
+    QVERIFY(IsShown(window.originalView()));
+    QVERIFY(IsShown(window.decodedView()));
+    QVERIFY(!window.decodedView()->hasOverlay());
+  }
+
+  void flipKeySwapsTheShownView() {
+    InspectorWindow window(SphereLoader());
+    QVERIFY(famc::testing::ShowAndWait(window, QSize(900, 500)));
+    QVERIFY(window.setOriginal(sphere_).ok());
+    window.activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(&window));
+    QTest::keyClick(&window, Qt::Key_F);
+    QCOMPARE(window.viewMode(), ViewMode::kFlip);
+    QVERIFY(window.flipShowsDecoded());
+    QVERIFY(IsShown(window.decodedView()));
+    QVERIFY(!IsShown(window.originalView()));
+    QTest::keyClick(&window, Qt::Key_F);
+    QVERIFY(!window.flipShowsDecoded());
+    QVERIFY(IsShown(window.originalView()));
+    QVERIFY(!IsShown(window.decodedView()));
+    QTest::keyClick(&window, Qt::Key_1);
+    QCOMPARE(window.viewMode(), ViewMode::kSideBySide);
+    QVERIFY(IsShown(window.originalView()) && IsShown(window.decodedView()));
+  }
+
+  void overlayDrawsTheOriginalOverTheDecoded() {
+    InspectorWindow window(SphereLoader());
+    QVERIFY(famc::testing::ShowAndWait(window, QSize(900, 500)));
+    QVERIFY(window.setOriginal(sphere_).ok());
+    window.setViewMode(ViewMode::kOverlay);
+    QVERIFY(window.decodedView()->hasOverlay());
+    QVERIFY(IsShown(window.decodedView()));
+    QVERIFY(!IsShown(window.originalView()));
+    window.setViewMode(ViewMode::kSideBySide);
+    QVERIFY(!window.decodedView()->hasOverlay());
+  }
+
+  void viewModeIsPersisted() {
+    {
+      InspectorWindow window(SphereLoader());
+      window.setViewMode(ViewMode::kOverlay);
+      window.close();
+    }
+    InspectorWindow again(SphereLoader());
+    QCOMPARE(again.viewMode(), ViewMode::kOverlay);
+  }
+
+  void viewpointIsSavedAndRestored() {
+    InspectorWindow window(SphereLoader());
+    QVERIFY(famc::testing::ShowAndWait(window, QSize(900, 500)));
+    QVERIFY(!window.restoreViewpoint());  // nothing stored yet
+    QVERIFY(window.setOriginal(sphere_).ok());
+    vtkCamera* camera = window.originalView()->camera();
+    camera->Azimuth(40);
+    camera->Elevation(20);
+    const famc::widgets::Viewpoint saved = famc::widgets::CaptureViewpoint(camera);
+    window.saveViewpoint();
+    camera->Azimuth(-100);
+    QVERIFY(!(famc::widgets::CaptureViewpoint(camera) == saved));
+    QVERIFY(window.restoreViewpoint());
+    const famc::widgets::Viewpoint restored = famc::widgets::CaptureViewpoint(camera);
+    for (int i = 0; i < 3; ++i) {
+      QVERIFY(std::abs(restored.position[i] - saved.position[i]) < 1e-9);
+      QVERIFY(std::abs(restored.focal_point[i] - saved.focal_point[i]) < 1e-9);
+    }
+    // Both views share the camera: the decoded one moved too.
+    QCOMPARE(window.decodedView()->camera(), camera);
+  }
+
+  void viewpointJsonRejectsBadInput() {
+    QVERIFY(!famc::widgets::ViewpointFromJson("not json").ok());
+    QVERIFY(!famc::widgets::ViewpointFromJson(R"({"position":[0,0],"focal_point":[0,0,0],)"
+                                              R"("view_up":[0,1,0]})")
+                 .ok());
+    const auto same = famc::widgets::ViewpointFromJson(
+        R"({"position":[1,1,1],"focal_point":[1,1,1],"view_up":[0,1,0]})");
+    QVERIFY(!same.ok());
+    QVERIFY(QString::fromStdString(same.status().message()).contains("focal point"));
+    famc::widgets::Viewpoint viewpoint;
+    viewpoint.position = {1, 2, 3};
+    viewpoint.view_angle = 42;
+    const auto round_trip =
+        famc::widgets::ViewpointFromJson(famc::widgets::ViewpointToJson(viewpoint));
+    QVERIFY(round_trip.ok());
+    QVERIFY(*round_trip == viewpoint);
+  }
+
+  void reloadKeepsTheCameraNewPathResetsIt() {
+    InspectorWindow window(SphereLoader());
+    QVERIFY(famc::testing::ShowAndWait(window, QSize(900, 500)));
+    QVERIFY(Load(window, "/in/memory/a"));
+    vtkCamera* camera = window.originalView()->camera();
+    camera->Azimuth(70);
+    const famc::widgets::Viewpoint moved = famc::widgets::CaptureViewpoint(camera);
+    QSignalSpy finished(&window, &InspectorWindow::loadFinished);
+    window.reload();
+    QVERIFY(finished.wait(10000));
+    QVERIFY(famc::widgets::CaptureViewpoint(camera) == moved);
+    QVERIFY(Load(window, "/in/memory/b"));
+    QVERIFY(!(famc::widgets::CaptureViewpoint(camera) == moved));
+  }
+
+  void recentFilesAreMostRecentFirstWithoutDuplicates() {
+    famc::widgets::RecentFiles recent("test/recent", 3);
+    recent.add("/a");
+    recent.add("/b");
+    recent.add("/a");
+    QCOMPARE(recent.paths(), QStringList({"/a", "/b"}));
+    recent.add("/c");
+    recent.add("/d");
+    QCOMPARE(recent.paths(), QStringList({"/d", "/c", "/a"}));
+    recent.remove("/c");
+    QCOMPARE(recent.paths(), QStringList({"/d", "/a"}));
+    recent.clear();
+    QVERIFY(recent.paths().isEmpty());
+  }
+
+  void loadedPathAppearsInOpenRecent() {
+    InspectorWindow window(SphereLoader());
+    QVERIFY(Load(window, "/in/memory/recent-one"));
+    QCOMPARE(window.recentFiles().paths().value(0), QString("/in/memory/recent-one"));
+    auto* menu = window.findChild<QMenu*>("recentMenu");
+    QVERIFY(menu != nullptr);
+    bool listed = false;
+    for (QAction* action : menu->actions()) listed |= action->text().contains("recent-one");
+    QVERIFY(listed);
+    InspectorWindow again(SphereLoader());  // persisted
+    QCOMPARE(again.recentFiles().paths().value(0), QString("/in/memory/recent-one"));
+  }
+
+  void droppingAFileOpensIt() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("dropped.obj");
+    QFile file(path);
+    QVERIFY(file.open(QIODevice::WriteOnly));
+    file.close();
+    InspectorWindow window(SphereLoader());
+    QVERIFY(famc::testing::ShowAndWait(window, QSize(900, 500)));
+    QMimeData mime;
+    mime.setUrls({QUrl::fromLocalFile(path)});
+    QDragEnterEvent enter(QPoint(10, 10), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(&window, &enter);
+    QVERIFY(enter.isAccepted());
+    QSignalSpy finished(&window, &InspectorWindow::loadFinished);
+    QDropEvent drop(QPointF(10, 10), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(&window, &drop);
+    QVERIFY(finished.wait(10000));
+    QCOMPARE(finished.at(0).at(1).toString(), path);
+    QCOMPARE(window.currentPath(), path);
+  }
+
+  void droppingSomethingElseIsIgnored() {
+    InspectorWindow window(SphereLoader());
+    QMimeData mime;
+    mime.setText("just text");
+    QDragEnterEvent enter(QPoint(10, 10), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+    enter.setAccepted(false);
+    QApplication::sendEvent(&window, &enter);
+    QVERIFY(!enter.isAccepted());
+    QVERIFY(!window.isLoading());
+  }
+};
+
+QTEST_MAIN(InspectorComfortTest)
+#include "inspector_comfort_test.moc"
