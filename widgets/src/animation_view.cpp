@@ -19,11 +19,58 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <string>
+#include <vector>
 
 namespace famc::widgets {
 namespace {
 
 constexpr const char* kScalarsName = "famc_scalars";
+constexpr float kOverlayLineWidth = 1.5f;
+
+// Each undirected edge of `triangles` once, as (low, high) vertex pairs in sorted order.
+std::vector<std::array<vtkIdType, 2>> UniqueEdges(std::span<const Triangle> triangles) {
+  std::vector<std::array<vtkIdType, 2>> edges;
+  edges.reserve(triangles.size() * 3);
+  for (const Triangle& t : triangles) {
+    for (int k = 0; k < 3; ++k) {
+      const vtkIdType a = t[k], b = t[(k + 1) % 3];
+      edges.push_back({std::min(a, b), std::max(a, b)});
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  return edges;
+}
+
+// A float points array of `count` points (contents undefined).
+vtkNew<vtkPoints> FloatPoints(vtkIdType count) {
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToFloat();
+  points->SetNumberOfPoints(count);
+  return points;
+}
+
+void CopyIntoPoints(vtkPoints* points, vtkIdType first, std::span<const float> xyz) {
+  auto* data = vtkFloatArray::SafeDownCast(points->GetData());
+  std::memcpy(data->GetPointer(first * 3), xyz.data(), xyz.size_bytes());
+  data->Modified();
+  points->Modified();
+}
+
+void StyleOverlayActor(vtkActor* actor, vtkPolyDataMapper* mapper,
+                       const std::array<double, 3>& colour) {
+  mapper->ScalarVisibilityOff();
+  // Lines lying on the surface win the depth test against it.
+  mapper->SetResolveCoincidentTopologyToPolygonOffset();
+  mapper->SetRelativeCoincidentTopologyLineOffsetParameters(-2, -2);
+  actor->SetMapper(mapper);
+  vtkProperty* property = actor->GetProperty();
+  property->SetColor(colour[0], colour[1], colour[2]);
+  property->SetLineWidth(kOverlayLineWidth);
+  property->LightingOff();
+  actor->PickableOff();
+}
 
 }  // namespace
 
@@ -71,6 +118,15 @@ AnimationView::AnimationView(QWidget* parent) : VtkViewWidget(parent) {
   scalar_bar_->GetTitleTextProperty()->SetFontSize(12);
   scalar_bar_->VisibilityOff();
 
+  overlay_mesh_->SetPoints(FloatPoints(0));
+  overlay_mesh_->SetLines(vtkNew<vtkCellArray>());
+  overlay_mapper_->SetInputData(overlay_mesh_);
+  StyleOverlayActor(overlay_actor_, overlay_mapper_, kOverlayColour);
+  displacement_lines_->SetPoints(FloatPoints(0));
+  displacement_lines_->SetLines(vtkNew<vtkCellArray>());
+  displacement_mapper_->SetInputData(displacement_lines_);
+  StyleOverlayActor(displacement_actor_, displacement_mapper_, kDisplacementLineColour);
+
   renderer()->SetBackground(kViewBackground[0], kViewBackground[1], kViewBackground[2]);
   renderer()->AddActor(actor_);
   renderer()->AddViewProp(scalar_bar_);
@@ -83,6 +139,10 @@ vtkScalarBarActor* AnimationView::scalarBar() const { return scalar_bar_; }
 vtkActor* AnimationView::surfaceActor() const { return actor_; }
 vtkPolyDataMapper* AnimationView::surfaceMapper() const { return mapper_; }
 vtkPolyData* AnimationView::surface() const { return surface_; }
+vtkActor* AnimationView::overlayActor() const { return overlay_actor_; }
+vtkPolyData* AnimationView::overlayMesh() const { return overlay_mesh_; }
+vtkActor* AnimationView::displacementLinesActor() const { return displacement_actor_; }
+vtkPolyData* AnimationView::displacementLines() const { return displacement_lines_; }
 
 int AnimationView::frameCount() const { return animation_ ? animation_->frame_count : 0; }
 
@@ -94,9 +154,13 @@ Status AnimationView::setAnimation(std::shared_ptr<const Animation> animation) {
   }
   const int old_vertices = animation_ ? animation_->vertex_count : -1;
   animation_ = std::move(animation);
-  if (animation_ == nullptr || animation_->vertex_count != old_vertices) clearPointScalars();
+  if (animation_ == nullptr || animation_->vertex_count != old_vertices) {
+    clearPointScalars();
+    (void)setOverlayAnimation(nullptr);
+  }
   UploadConnectivity();
   ComputeBounds();
+  diagonal_ = animation_ ? BoundingBoxDiagonal(*animation_) : 0.0;
   frame_ = -1;
   setFrame(0);
   return status;
@@ -159,7 +223,125 @@ void AnimationView::setFrame(int frame) {
     data->Modified();
     points->Modified();
   }
+  UpdateOverlayPoints();
   requestRender();
+}
+
+Status AnimationView::setOverlayAnimation(std::shared_ptr<const Animation> other) {
+  if (other != nullptr) {
+    if (animation_ == nullptr) {
+      return InvalidArgumentError("no animation shown; cannot set an overlay");
+    }
+    if (Status status = other->Validate(); !status.ok()) {
+      return InvalidArgumentError("overlay animation is invalid: " + status.message());
+    }
+    if (other->vertex_count != animation_->vertex_count) {
+      return InvalidArgumentError("overlay animation has " + std::to_string(other->vertex_count) +
+                                  " vertices, the view's animation " +
+                                  std::to_string(animation_->vertex_count));
+    }
+  }
+  overlay_animation_ = std::move(other);
+  // Without frames there are no positions: nothing to draw.
+  const bool drawable = hasOverlay() && overlay_animation_->frame_count > 0;
+  const vtkIdType vertices = drawable ? overlay_animation_->vertex_count : 0;
+  overlay_mesh_->GetPoints()->SetNumberOfPoints(vertices);
+  const auto edges = drawable ? UniqueEdges(overlay_animation_->triangles)
+                              : std::vector<std::array<vtkIdType, 2>>{};
+  vtkNew<vtkIdTypeArray> connectivity;
+  vtkNew<vtkIdTypeArray> offsets;
+  connectivity->SetNumberOfValues(static_cast<vtkIdType>(edges.size()) * 2);
+  offsets->SetNumberOfValues(static_cast<vtkIdType>(edges.size()) + 1);
+  for (size_t e = 0; e < edges.size(); ++e) {
+    connectivity->SetValue(static_cast<vtkIdType>(2 * e), edges[e][0]);
+    connectivity->SetValue(static_cast<vtkIdType>(2 * e + 1), edges[e][1]);
+    offsets->SetValue(static_cast<vtkIdType>(e), static_cast<vtkIdType>(2 * e));
+  }
+  offsets->SetValue(static_cast<vtkIdType>(edges.size()), static_cast<vtkIdType>(2 * edges.size()));
+  overlay_mesh_->GetLines()->SetData(offsets, connectivity);
+  overlay_mesh_->Modified();
+  displacement_lines_->GetPoints()->SetNumberOfPoints(2 * vertices);
+  displacement_lines_->GetLines()->Reset();
+  displacement_lines_->Modified();
+  AttachOverlayActors();
+  UpdateOverlayPoints();
+  requestRender();
+  return Status::Ok();
+}
+
+void AnimationView::setOverlayDisplacementLines(bool shown) {
+  if (shown == displacement_lines_shown_) return;
+  displacement_lines_shown_ = shown;
+  AttachOverlayActors();
+  UpdateDisplacementLines();
+  requestRender();
+}
+
+Status AnimationView::setOverlayLineThreshold(double fraction) {
+  if (!std::isfinite(fraction) || fraction < 0.0) {
+    return InvalidArgumentError("overlay line threshold " + std::to_string(fraction) +
+                                " is negative or not finite");
+  }
+  line_threshold_ = fraction;
+  UpdateDisplacementLines();
+  requestRender();
+  return Status::Ok();
+}
+
+void AnimationView::AttachOverlayActors() {
+  const bool edges = hasOverlay();
+  const bool segments = edges && displacement_lines_shown_;
+  if (edges != renderer()->HasViewProp(overlay_actor_)) {
+    if (edges) {
+      renderer()->AddActor(overlay_actor_);
+    } else {
+      renderer()->RemoveActor(overlay_actor_);
+    }
+  }
+  if (segments != renderer()->HasViewProp(displacement_actor_)) {
+    if (segments) {
+      renderer()->AddActor(displacement_actor_);
+    } else {
+      renderer()->RemoveActor(displacement_actor_);
+    }
+  }
+}
+
+void AnimationView::UpdateOverlayPoints() {
+  if (!hasOverlay() || overlay_animation_->frame_count == 0 || frameCount() == 0) return;
+  const int frame = std::clamp(frame_, 0, overlay_animation_->frame_count - 1);
+  CopyIntoPoints(overlay_mesh_->GetPoints(), 0, overlay_animation_->frame(frame));
+  UpdateDisplacementLines();
+}
+
+void AnimationView::UpdateDisplacementLines() {
+  if (!hasOverlay() || !displacement_lines_shown_ || overlay_animation_->frame_count == 0 ||
+      frameCount() == 0) {
+    return;
+  }
+  const vtkIdType vertices = animation_->vertex_count;
+  const std::span<const float> mine = animation_->frame(frame_);
+  const std::span<const float> theirs =
+      overlay_animation_->frame(std::clamp(frame_, 0, overlay_animation_->frame_count - 1));
+  vtkPoints* points = displacement_lines_->GetPoints();
+  CopyIntoPoints(points, 0, mine);
+  CopyIntoPoints(points, vertices, theirs);
+  // Compare squared lengths: no square root per vertex.
+  const double limit = line_threshold_ * diagonal_;
+  const double limit_squared = limit * limit;
+  // The same cell array is refilled in place (Reset keeps its storage).
+  vtkCellArray* lines = displacement_lines_->GetLines();
+  lines->Reset();
+  for (vtkIdType v = 0; v < vertices; ++v) {
+    double squared = 0;
+    for (int a = 0; a < 3; ++a) {
+      const double d = static_cast<double>(theirs[v * 3 + a]) - mine[v * 3 + a];
+      squared += d * d;
+    }
+    if (squared > limit_squared) lines->InsertNextCell({v, vertices + v});
+  }
+  lines->Modified();
+  displacement_lines_->Modified();
 }
 
 Status AnimationView::setPointScalars(std::span<const float> values, double min_value,

@@ -3,7 +3,17 @@
 // The triangles are uploaded once per setAnimation(); setFrame() only copies that frame's
 // positions into the existing points array and marks it Modified() (no new actor, mapper or
 // pipeline). Optional per-vertex scalars (e.g. error or cluster id) colour the surface through
-// lookupTable(), with a scalar bar. GUI thread only.
+// lookupTable(), with a scalar bar. Vertex normals are recomputed per frame in one pass over the
+// triangles into the existing normals array (unit face normals summed at each vertex, then
+// normalised), so the mapper reads the surface polydata directly.
+//
+// Difference overlay: setOverlayAnimation() draws another animation with the same vertex count
+// (e.g. the original over the decoded surface) at the same frame as unique mesh edges in
+// kOverlayColour, unlit, 1.5 px wide, drawn slightly in front of coincident surface pixels;
+// optionally one segment per vertex from this view's position to the overlay's, for vertices whose
+// displacement exceeds a fraction of this animation's bounding-box diagonal. setFrame() updates
+// the overlay's points (and segments) in place: no actor, mapper or polydata is created per
+// frame. GUI thread only.
 #pragma once
 
 #include <vtkNew.h>
@@ -19,14 +29,21 @@ class vtkActor;
 class vtkFloatArray;
 class vtkLookupTable;
 class vtkPolyData;
-class vtkPolyDataMapper;
 class vtkPolyDataNormals;
+class vtkPolyDataMapper;
 class vtkScalarBarActor;
 
 namespace famc::widgets {
 
 // Background colour of every animation view (RGB in [0, 1]).
 inline constexpr std::array<double, 3> kViewBackground = {0.32, 0.34, 0.38};
+// Colour of the overlay mesh edges (RGB in [0, 1]): magenta contrasts with the grey background,
+// the beige surface and every colour of the default blue-to-red lookup table (yellow would not).
+inline constexpr std::array<double, 3> kOverlayColour = {1.0, 0.0, 1.0};
+// Colour of the displacement segments (RGB in [0, 1]).
+inline constexpr std::array<double, 3> kDisplacementLineColour = {1.0, 1.0, 1.0};
+// Default setOverlayLineThreshold(): 0.2% of the bounding-box diagonal.
+inline constexpr double kDefaultOverlayLineThreshold = 0.002;
 
 class AnimationView : public VtkViewWidget {
   Q_OBJECT
@@ -36,12 +53,13 @@ class AnimationView : public VtkViewWidget {
   ~AnimationView() override;
 
   // Shows `animation` (shared, not copied; may be null to show nothing) at frame 0, keeping the
-  // camera. Clears the scalars when the vertex count changes. An animation that fails
-  // Animation::Validate() is not shown (the view becomes empty) and the Status is returned.
+  // camera. Clears the scalars and the overlay when the vertex count changes. An animation that
+  // fails Animation::Validate() is not shown (the view becomes empty) and the Status is returned.
   Status setAnimation(std::shared_ptr<const Animation> animation);
   const std::shared_ptr<const Animation>& animation() const { return animation_; }
 
-  // Shows frame `frame`, clamped to [0, frame_count - 1].
+  // Shows frame `frame`, clamped to [0, frame_count - 1]; the overlay shows the same frame,
+  // clamped to its own frame count.
   void setFrame(int frame);
   int frame() const { return frame_; }
   int frameCount() const;
@@ -67,20 +85,58 @@ class AnimationView : public VtkViewWidget {
   vtkPolyDataMapper* surfaceMapper() const;
   vtkPolyData* surface() const;
 
+  // Draws `other` (shared, not copied) as the difference overlay; null removes it. Returns
+  // InvalidArgument (overlay unchanged) when no animation is shown, when `other` fails
+  // Animation::Validate(), or when its vertex count differs from the view's animation.
+  Status setOverlayAnimation(std::shared_ptr<const Animation> other);
+  const std::shared_ptr<const Animation>& overlayAnimation() const { return overlay_animation_; }
+  bool hasOverlay() const { return overlay_animation_ != nullptr; }
+  // Shows (default: hidden) one segment per vertex from this view's position to the overlay's
+  // when their distance exceeds overlayLineThreshold() * bounding-box diagonal (over all frames).
+  void setOverlayDisplacementLines(bool shown);
+  bool overlayDisplacementLines() const { return displacement_lines_shown_; }
+  // `fraction` of the bounding-box diagonal (dimensionless, default 0.002). InvalidArgument when
+  // negative or not finite (threshold unchanged).
+  Status setOverlayLineThreshold(double fraction);
+  double overlayLineThreshold() const { return line_threshold_; }
+  // The overlay's edge actor and its polydata (points: the overlay's frame; lines: unique edges
+  // of its triangles), and the displacement segments' actor and polydata (points: 2V, this
+  // view's positions then the overlay's; one line cell per vertex above the threshold). All four
+  // exist for the view's lifetime; the actors are in the renderer only while hasOverlay() (the
+  // segments' actor also only while overlayDisplacementLines()).
+  vtkActor* overlayActor() const;
+  vtkPolyData* overlayMesh() const;
+  vtkActor* displacementLinesActor() const;
+  vtkPolyData* displacementLines() const;
+
  private:
   void UploadConnectivity();
   void ComputeBounds();
+  void UpdateOverlayPoints();
+  void UpdateDisplacementLines();
+  void AttachOverlayActors();
 
   std::shared_ptr<const Animation> animation_;
   int frame_ = 0;
   bool has_scalars_ = false;
   std::array<double, 6> bounds_{};
+  double diagonal_ = 0;  // BoundingBoxDiagonal(*animation_)
   vtkNew<vtkPolyData> surface_;
   vtkNew<vtkPolyDataNormals> normals_;
   vtkNew<vtkPolyDataMapper> mapper_;
   vtkNew<vtkActor> actor_;
   vtkNew<vtkLookupTable> lookup_table_;
   vtkNew<vtkScalarBarActor> scalar_bar_;
+
+  std::shared_ptr<const Animation> overlay_animation_;
+  bool displacement_lines_shown_ = false;
+  double line_threshold_ = kDefaultOverlayLineThreshold;
+  vtkNew<vtkPolyData> overlay_mesh_;
+  vtkNew<vtkPolyDataMapper> overlay_mapper_;
+  vtkNew<vtkActor> overlay_actor_;
+  vtkNew<vtkPolyData> displacement_lines_;
+  vtkNew<vtkPolyDataMapper> displacement_mapper_;
+  vtkNew<vtkActor> displacement_actor_;
 };
 
 // Makes every view in `views` use the camera of views[0]; null entries are skipped.
