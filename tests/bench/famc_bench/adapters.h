@@ -16,16 +16,18 @@
 namespace famc::bench {
 
 struct SweepConfig {
-  std::vector<int> draco_bits = {8, 10, 12, 14, 16};
-  std::vector<int> meshopt_bits = {8, 10, 12, 14, 16};
-  std::vector<int> zstd_bits = {8, 10, 12, 14, 16};
-  int zstd_level = 19;
-  // FAMC (RunRdSweep grid); empty cluster counts: the codec's default set.
-  std::vector<int32_t> famc_clusters;
-  std::vector<int> famc_qr = {0, 6, 8, 10, 12};
+  // 8..14 bits span KG 0.5 and 0.1 on the default sequences for every quantising codec.
+  std::vector<int> draco_bits = {8, 10, 12, 14};
+  std::vector<int> meshopt_bits = {8, 10, 12, 14};
+  std::vector<int> zstd_bits = {8, 10, 12, 14};
+  int zstd_level = 15;
+  // FAMC (RunRdSweep grid, one sweep per cluster count); empty cluster counts: the codec's
+  // default set. The default grid spans KG 0.1 and 0.5 on all five default sequences.
+  std::vector<int32_t> famc_clusters = {16, 48, 96};
+  std::vector<int> famc_qr = {0, 6, 8, 10, 11, 12};
   std::vector<int> famc_qt_offsets = {3};
   std::vector<int> famc_qw = {6};
-  int famc_threads = 0;
+  int famc_threads = 0;  // sweeps run at once (0: hardware threads); also the encode threads
   // Timing: each decode (and each non-FAMC encode) repeats until this much time has passed.
   double min_timing_seconds = 0.3;
   int max_timing_repeats = 5;

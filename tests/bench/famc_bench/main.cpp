@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "adapters.h"
+#include "decode_race.h"
 #include "famc/io.h"
 #include "report.h"
 #include "test_data.h"
@@ -25,6 +26,7 @@ using famc::bench::BenchPoint;
 constexpr const char* kUsage =
     "usage: famc-bench [--sequences NAME|PATH,...] [--codecs CODEC,...] [--out DIR] [--quick]\n"
     "         [--max-frames N] [--bits B,...] [--zstd-level L] [--threads N] [--machine TEXT]\n"
+    "         [--race-rounds N]\n"
     "         [--famc-clusters K,...] [--famc-qr Q,...] [--famc-qt-offsets O,...] [--famc-qw "
     "W,...]\n"
     "codecs: famc-improved famc-original draco-sequential draco-edgebreaker meshopt-frame\n"
@@ -39,6 +41,7 @@ struct Args {
                                      "zstd-delta"};
   std::filesystem::path out = "famc-bench-out";
   int max_frames = 0;
+  int race_rounds = 5;  // FAMC / Draco decode races: alternating rounds of each
   std::string machine;
   famc::bench::SweepConfig sweep;
 };
@@ -80,6 +83,7 @@ bool Parse(int argc, char** argv, Args& args) {
       args.sweep.zstd_level = 3;
       args.sweep.min_timing_seconds = 0;
       args.sweep.max_timing_repeats = 1;
+      args.race_rounds = 1;
       continue;
     }
     if (!has_value) {
@@ -97,6 +101,8 @@ bool Parse(int argc, char** argv, Args& args) {
       args.machine = value;
     else if (flag == "--max-frames" && ParseInts(value, ints))
       args.max_frames = ints[0];
+    else if (flag == "--race-rounds" && ParseInts(value, ints))
+      args.race_rounds = ints[0];
     else if (flag == "--threads" && ParseInts(value, ints))
       args.sweep.famc_threads = ints[0];
     else if (flag == "--zstd-level" && ParseInts(value, ints))
@@ -164,6 +170,33 @@ famc::StatusOr<std::vector<BenchPoint>> RunCodec(const std::string& codec,
   return famc::InvalidArgumentError("unknown codec '" + codec + "'");
 }
 
+// Races famc-improved's decoder against each Draco method that ran, at the points that first
+// reach KG 0.5.
+void RaceFamcAgainstDraco(const famc::Animation& animation, const std::vector<BenchPoint>& points,
+                          int rounds, std::vector<famc::bench::DecodeRace>& races,
+                          std::vector<std::string>& failures) {
+  using namespace famc::bench;
+  const auto famc = KgFront(points, animation.name, "famc-improved");
+  const BenchPoint* famc_point = FirstPointReachingKg(famc, 0.5);
+  if (!famc_point) return;
+  for (const auto& [codec, method] : {std::pair{"draco-edgebreaker", DracoMethod::kEdgebreaker},
+                                      std::pair{"draco-sequential", DracoMethod::kSequential}}) {
+    const auto draco = KgFront(points, animation.name, codec);
+    const BenchPoint* draco_point = FirstPointReachingKg(draco, 0.5);
+    if (!draco_point) continue;
+    auto race = RaceDecoders(animation, *famc_point, *draco_point, method, rounds);
+    if (!race.ok()) {
+      failures.push_back(animation.name + " decode race " + codec + ": " +
+                         race.status().ToString());
+      std::cerr << "famc-bench: " << failures.back() << "\n";
+      continue;
+    }
+    std::cerr << "  race against " << codec << ": FAMC / Draco decode throughput "
+              << race->FamcOverDraco() << "\n";
+    races.push_back(*race);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -178,6 +211,7 @@ int main(int argc, char** argv) {
   }
   std::vector<BenchPoint> points;
   std::vector<std::string> failures;
+  std::vector<famc::bench::DecodeRace> races;
   for (const std::string& name : args.sequences) {
     const auto path = Locate(name);
     if (!path) {
@@ -208,12 +242,13 @@ int main(int argc, char** argv) {
       std::cerr << "  " << codec << ": " << run->size() << " points, " << watch.Seconds() << " s\n";
       points.insert(points.end(), run->begin(), run->end());
     }
+    RaceFamcAgainstDraco(animation, points, args.race_rounds, races, failures);
   }
   std::error_code error;
   std::filesystem::create_directories(args.out, error);
   famc::Status status = famc::bench::WriteCsv(args.out / "results.csv", points);
   if (status.ok())
-    status = famc::bench::WriteMarkdown(args.out / "results.md", points,
+    status = famc::bench::WriteMarkdown(args.out / "results.md", points, races,
                                         Environment(args, command) + Failures(failures));
   if (status.ok()) status = famc::bench::WritePlots(args.out, points);
   if (!status.ok()) {

@@ -82,7 +82,7 @@ Status WriteCsv(const std::filesystem::path& file, const std::vector<BenchPoint>
 }
 
 Status WriteMarkdown(const std::filesystem::path& file, const std::vector<BenchPoint>& points,
-                     const std::string& environment) {
+                     const std::vector<DecodeRace>& races, const std::string& environment) {
   std::ofstream out(file);
   const auto sequences = Ordered(points, true);
   const auto codecs = Ordered(points, false);
@@ -107,7 +107,22 @@ Status WriteMarkdown(const std::filesystem::path& file, const std::vector<BenchP
     }
     out << '\n';
   }
-  out << "## Decode speed (median over the Pareto points, frames/s; MB/s of float positions)\n\n"
+  out << "## Decode speed, FAMC against Draco in one process\n\n"
+         "Each row: the famc-improved point and the Draco setting that first reach KG 0.5, both "
+         "whole sequences decoded alternately (FAMC, Draco, FAMC, ...) in the same process, "
+         "fastest of the rounds; frames/s and MB/s of decoded float positions. Ratio = FAMC "
+         "throughput / Draco throughput (> 1: FAMC decodes faster). Load: 1-minute load "
+         "average before / after the race.\n\n"
+         "| sequence | FAMC point | Draco | rounds | FAMC fps | FAMC MB/s | Draco fps | Draco "
+         "MB/s | FAMC / Draco | load |\n|---|---|---|---:|---:|---:|---:|---:|---:|---|\n";
+  for (const DecodeRace& r : races)
+    out << "| " << r.sequence << " | " << r.famc_setting << " | " << r.draco_codec << " "
+        << r.draco_setting << " | " << r.rounds << " | " << Fixed(r.FamcFps(), 0) << " | "
+        << Fixed(r.FamcMBps(), 1) << " | " << Fixed(r.DracoFps(), 0) << " | "
+        << Fixed(r.DracoMBps(), 1) << " | " << Fixed(r.FamcOverDraco(), 2) << "x | "
+        << Fixed(r.load_before, 1) << " / " << Fixed(r.load_after, 1) << " |\n";
+  out << "\n## Decode speed of every codec (median over the Pareto points, frames/s; MB/s of "
+         "float positions; measured minutes apart, so ratios are noisier than the race above)\n\n"
          "| sequence | codec | decode fps | decode MB/s | encode fps | FAMC-improved decode / "
          "this |\n|---|---|---:|---:|---:|---:|\n";
   for (const auto& s : sequences) {

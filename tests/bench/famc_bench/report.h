@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "bench_point.h"
+#include "decode_race.h"
 #include "famc/status.h"
 
 namespace famc::bench {
@@ -23,9 +24,10 @@ std::optional<double> BpfvAtKg(const std::vector<BenchPoint>& front, double kg);
 
 Status WriteCsv(const std::filesystem::path& file, const std::vector<BenchPoint>& points);
 
-// `environment`: date, machine and command, printed at the top of the note.
+// `environment`: date, machine and command, printed at the top of the note; `races`: the
+// interleaved FAMC / Draco decode timings, one table row each.
 Status WriteMarkdown(const std::filesystem::path& file, const std::vector<BenchPoint>& points,
-                     const std::string& environment);
+                     const std::vector<DecodeRace>& races, const std::string& environment);
 
 // Writes NAME.dat / NAME.gp per sequence into `folder` and runs gnuplot on them to make
 // rd-NAME.png. Without gnuplot the scripts stay and the status says so.

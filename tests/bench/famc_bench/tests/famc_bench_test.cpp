@@ -204,6 +204,34 @@ TEST(Adapters, FamcFrontRisesInRateAndFallsInError) {
   EXPECT_GT(points->front().encode_seconds, 0);
 }
 
+TEST(DecodeRace, RacesFamcAgainstDracoOnTheSameFrames) {
+  const Animation a = Sheet();
+  auto famc = RunFamc(a, true, FastConfig());
+  SweepConfig config = FastConfig();
+  config.draco_bits = {12};
+  auto draco = RunDraco(a, DracoMethod::kEdgebreaker, config);
+  ASSERT_TRUE(famc.ok()) << famc.status().ToString();
+  ASSERT_TRUE(draco.ok()) << draco.status().ToString();
+  const BenchPoint* famc_point = FirstPointReachingKg(*famc, 0.5);
+  ASSERT_NE(famc_point, nullptr);
+  auto race = RaceDecoders(a, *famc_point, draco->front(), DracoMethod::kEdgebreaker, 2);
+  ASSERT_TRUE(race.ok()) << race.status().ToString();
+  EXPECT_EQ(race->rounds, 2);
+  EXPECT_EQ(race->frames, a.frame_count);
+  EXPECT_GT(race->famc_seconds, 0);
+  EXPECT_GT(race->draco_seconds, 0);
+  EXPECT_GT(race->FamcOverDraco(), 0);
+  EXPECT_EQ(race->draco_setting, "bits=12");
+}
+
+TEST(DecodeRace, PicksTheFirstPointReachingTheKg) {
+  const std::vector<BenchPoint> front = {Point("c", 1, 2.0), Point("c", 2, 0.4),
+                                         Point("c", 3, 0.1)};
+  EXPECT_EQ(FirstPointReachingKg(front, 0.5)->bpfv, 2);
+  EXPECT_EQ(FirstPointReachingKg(front, 0.01)->bpfv, 3);
+  EXPECT_EQ(FirstPointReachingKg({}, 0.5), nullptr);
+}
+
 TEST(Report, WritesCsvAndMarkdownWithEveryCodec) {
   const std::vector<BenchPoint> points = {
       Point("famc-improved", 1, 1.0), Point("famc-improved", 2, 0.05), Point("zstd-delta", 3, 0.8),
@@ -211,7 +239,14 @@ TEST(Report, WritesCsvAndMarkdownWithEveryCodec) {
   const auto dir = std::filesystem::temp_directory_path() / "famc_bench_test_report";
   std::filesystem::create_directories(dir);
   ASSERT_TRUE(WriteCsv(dir / "r.csv", points).ok());
-  ASSERT_TRUE(WriteMarkdown(dir / "r.md", points, "Date: test\n").ok());
+  DecodeRace race;
+  race.sequence = "s";
+  race.draco_codec = "draco-edgebreaker";
+  race.frames = 10;
+  race.vertices = 100;
+  race.famc_seconds = 0.5;
+  race.draco_seconds = 1.0;
+  ASSERT_TRUE(WriteMarkdown(dir / "r.md", points, {race}, "Date: test\n").ok());
   std::ifstream csv(dir / "r.csv"), md(dir / "r.md");
   std::stringstream csv_text, md_text;
   csv_text << csv.rdbuf();
@@ -221,6 +256,7 @@ TEST(Report, WritesCsvAndMarkdownWithEveryCodec) {
   EXPECT_EQ(std::count(csv_string.begin(), csv_string.end(), '\n'), 5);
   EXPECT_NE(md_text.str().find("| zstd-delta |"), std::string::npos);
   EXPECT_NE(md_text.str().find("KG 0.5"), std::string::npos);
+  EXPECT_NE(md_text.str().find("| 2.00x |"), std::string::npos);  // FAMC twice as fast
 }
 
 }  // namespace
