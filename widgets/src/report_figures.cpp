@@ -1,0 +1,129 @@
+#include <QPainter>
+#include <QPainterPath>
+#include <QStringList>
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "famc/widgets/report.h"
+
+namespace famc::widgets {
+
+namespace {
+
+// A "nice" tick step (1, 2 or 5 times a power of ten) giving about `ticks` intervals over `span`.
+double TickStep(double span, int ticks) {
+  if (!(span > 0)) return 1.0;
+  const double raw = span / ticks;
+  const double power = std::pow(10.0, std::floor(std::log10(raw)));
+  const double fraction = raw / power;
+  const double nice = fraction < 1.5 ? 1 : fraction < 3.5 ? 2 : fraction < 7.5 ? 5 : 10;
+  return nice * power;
+}
+
+}  // namespace
+
+std::vector<double> PerFrameRmsDisplacement(const VertexErrorMaps& maps) {
+  std::vector<double> rms;
+  const size_t needed = static_cast<size_t>(maps.frame_count) * maps.vertex_count;
+  if (maps.frame_count <= 0 || maps.vertex_count <= 0 || maps.displacement.size() < needed) {
+    return rms;
+  }
+  rms.reserve(maps.frame_count);
+  for (int32_t f = 0; f < maps.frame_count; ++f) {
+    double sum = 0;
+    for (int32_t v = 0; v < maps.vertex_count; ++v) {
+      const double d = maps.At(maps.displacement, f, v);
+      sum += d * d;
+    }
+    rms.push_back(std::sqrt(sum / maps.vertex_count));
+  }
+  return rms;
+}
+
+QImage RenderFrameErrorPlot(const std::vector<double>& values, const QString& y_label,
+                            const std::vector<int>& marked_frames, QSize size) {
+  size = size.expandedTo(QSize(200, 120));
+  QImage image(size, QImage::Format_RGB32);
+  image.fill(Qt::white);
+  QPainter painter(&image);  // axes and markers crisp; only the curve antialiased
+  const QRect plot(70, 20, size.width() - 90, size.height() - 60);
+  painter.setPen(QPen(Qt::black, 1));
+  painter.drawRect(plot);
+
+  double top = 0;
+  for (double v : values) {
+    if (std::isfinite(v)) top = std::max(top, v);
+  }
+  const double y_step = TickStep(top > 0 ? top : 1.0, 5);
+  top = std::max(y_step, std::ceil(top / y_step) * y_step);
+  const int last_frame = std::max(1, static_cast<int>(values.size()) - 1);
+  auto x_of = [&](double frame) { return plot.left() + plot.width() * frame / last_frame; };
+  auto y_of = [&](double value) { return plot.bottom() - plot.height() * value / top; };
+
+  const QFontMetrics metrics = painter.fontMetrics();
+  for (double y = 0; y <= top + y_step / 2; y += y_step) {
+    const int py = static_cast<int>(std::lround(y_of(y)));
+    painter.setPen(QPen(QColor(225, 225, 225), 1));
+    painter.drawLine(plot.left(), py, plot.right(), py);
+    painter.setPen(Qt::black);
+    const QString label = QString::number(y, 'g', 3);
+    painter.drawText(plot.left() - 6 - metrics.horizontalAdvance(label), py + metrics.ascent() / 2,
+                     label);
+  }
+  const double x_step = std::max(1.0, TickStep(last_frame, 8));
+  for (double x = 0; x <= last_frame; x += x_step) {
+    const int px = static_cast<int>(std::lround(x_of(x)));
+    painter.drawLine(px, plot.bottom(), px, plot.bottom() + 4);
+    const QString label = QString::number(static_cast<int>(x));
+    painter.drawText(px - metrics.horizontalAdvance(label) / 2,
+                     plot.bottom() + 6 + metrics.ascent(), label);
+  }
+  painter.drawText(
+      QRect(plot.left(), size.height() - metrics.height() - 4, plot.width(), metrics.height()),
+      Qt::AlignCenter, "frame");
+  painter.save();
+  painter.translate(14, plot.center().y());
+  painter.rotate(-90);
+  painter.drawText(
+      QRect(-plot.height() / 2, -metrics.height() / 2, plot.height(), metrics.height()),
+      Qt::AlignCenter, y_label);
+  painter.restore();
+
+  painter.setPen(QPen(QColor(200, 40, 40), 1, Qt::DashLine));
+  for (int frame : marked_frames) {
+    if (frame < 0 || frame > last_frame) continue;
+    const int px = static_cast<int>(std::lround(x_of(frame)));
+    painter.drawLine(px, plot.top(), px, plot.bottom());
+  }
+  QPainterPath curve;
+  for (size_t f = 0; f < values.size(); ++f) {
+    const double v = std::isfinite(values[f]) ? values[f] : top;
+    const QPointF point(x_of(static_cast<double>(f)), y_of(v));
+    if (f == 0) {
+      curve.moveTo(point);
+    } else {
+      curve.lineTo(point);
+    }
+  }
+  painter.setRenderHint(QPainter::Antialiasing);
+  painter.setPen(QPen(QColor(30, 90, 200), 2));
+  painter.drawPath(curve);
+  return image;
+}
+
+StatusOr<std::vector<int>> ParseReportFrames(const QString& text) {
+  std::vector<int> frames;
+  for (const QString& item : text.split(',')) {
+    bool ok = false;
+    const int frame = item.trimmed().toInt(&ok);
+    if (!ok || frame < 0) {
+      return InvalidArgumentError("report frames: '" + item.toStdString() +
+                                  "' is not a frame number (0-based, comma-separated)");
+    }
+    frames.push_back(frame);
+  }
+  return frames;
+}
+
+}  // namespace famc::widgets
