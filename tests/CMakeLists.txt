@@ -64,6 +64,12 @@ if(FAMC_BUILD_GUI)
     # RUN_SERIAL: the live-encode stall test measures event-loop gaps; nothing else may load the CPU.
     set_tests_properties(gui.${name} PROPERTIES LABELS gui TIMEOUT 300 RESOURCE_LOCK display RUN_SERIAL TRUE)
   endforeach()
+  # report_cli_test runs the inspector binary.
+  if(TARGET report_cli_test)
+    target_compile_definitions(report_cli_test PRIVATE
+                               FAMC_INSPECTOR_PATH="$<TARGET_FILE:famc-inspector>")
+    add_dependencies(report_cli_test famc-inspector)
+  endif()
 endif()
 
 if(FAMC_BUILD_BENCH)
