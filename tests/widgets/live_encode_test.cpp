@@ -65,6 +65,8 @@ class StallMeter : public QObject {
 struct Stall {
   qint64 wall_ms = -1;
   double cpu_ms = -1;
+  qint64 latency_ms = -1;  // from the slider change until the window has shown the new result
+  double encode_ms = -1, decode_ms = -1, measure_ms = -1;  // of that result
 };
 
 bool Load(InspectorWindow& window, const std::filesystem::path& path) {
@@ -88,11 +90,25 @@ bool WaitForResult(InspectorWindow& window, Done done, int timeout_ms = 120000) 
 // Longest stall while the window re-encodes after a qr change (-1: no result).
 Stall MeasureStallOnQrChange(InspectorWindow& window, int new_qr) {
   StallMeter meter;
+  QElapsedTimer since_change;
+  qint64 latency_ms = -1;
+  // Connected after the window's own slot, so it runs once the window has shown the result.
+  QMetaObject::Connection shown =
+      QObject::connect(window.encodeController(), &famc::widgets::EncodeController::resultReady,
+                       &window, [&](qint64) {
+                         if (window.encodeController()->lastResult()->options.qr == new_qr)
+                           latency_ms = since_change.elapsed();
+                       });
+  since_change.start();
   window.encodePanel()->qrSlider()->setValue(new_qr);
-  if (!WaitForResult(window, [new_qr](const EncodeOutcome& r) { return r.options.qr == new_qr; }))
-    return {};
+  const bool done =
+      WaitForResult(window, [new_qr](const EncodeOutcome& r) { return r.options.qr == new_qr; });
+  QObject::disconnect(shown);
+  if (!done) return {};
   QTest::qWait(50);  // the repaint after the result
-  return {meter.longestWallMs(), meter.longestCpuMs()};
+  const auto& result = *window.encodeController()->lastResult();
+  return {meter.longestWallMs(),      meter.longestCpuMs(),        latency_ms,
+          result.stats.seconds * 1e3, result.decode_seconds * 1e3, result.measure_seconds * 1e3};
 }
 
 // `max_wall_ms`: the bound on the wall-clock stall (it also counts waits for a core on a loaded
@@ -100,7 +116,13 @@ Stall MeasureStallOnQrChange(InspectorWindow& window, int new_qr) {
 void CheckStall(const char* input, const Stall& stall, qint64 max_wall_ms) {
   std::printf("longest GUI stall during a re-encode of %s: %lld ms wall, %.1f ms GUI-thread CPU\n",
               input, static_cast<long long>(stall.wall_ms), stall.cpu_ms);
+  std::printf(
+      "quantiser-change latency on %s (qr slider to the new result shown): %lld ms (encode %.0f "
+      "ms, decode %.0f ms beside measures %.0f ms)\n",
+      input, static_cast<long long>(stall.latency_ms), stall.encode_ms, stall.decode_ms,
+      stall.measure_ms);
   QVERIFY(stall.wall_ms >= 0);
+  QVERIFY(stall.latency_ms >= 0);
   QVERIFY2(stall.cpu_ms < 100, qPrintable(QString("GUI thread busy %1 ms").arg(stall.cpu_ms)));
   QVERIFY2(stall.wall_ms < max_wall_ms, qPrintable(QString("stall %1 ms").arg(stall.wall_ms)));
 }
@@ -185,7 +207,11 @@ class LiveEncodeTest : public QObject {
     QVERIFY(Load(window, *dance));
     QVERIFY(WaitForResult(
         window, [](const EncodeOutcome&) { return true; }, 300000));
-    CheckStall("dance", MeasureStallOnQrChange(window, 5), 1000);  // reported
+    const Stall stall = MeasureStallOnQrChange(window, 5);
+    CheckStall("dance", stall, 1000);  // reported
+    // Issue 5 asks for under 1 s on an idle machine; CI shares its two cores with the suite, so
+    // the bound here is looser and the figure is printed (the note quotes an idle run).
+    QVERIFY2(stall.latency_ms < 3000, qPrintable(QString("latency %1 ms").arg(stall.latency_ms)));
   }
 };
 

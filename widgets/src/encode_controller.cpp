@@ -6,7 +6,9 @@
 #include <algorithm>
 #include <chrono>
 #include <exception>
+#include <future>
 #include <mutex>
+#include <span>
 
 #include <sys/resource.h>
 #include <sys/syscall.h>
@@ -110,12 +112,29 @@ StatusOr<std::shared_ptr<EncodeOutcome>> RunJob(Encoder& encoder, const Animatio
   outcome->bytes = std::move(encoded->bytes);
   if (cancel->cancelled()) return CancelledError("re-encode cancelled");
 
+  // The decoder runs beside the error analysis of the encoder's reconstruction, which is
+  // bit-identical to the decoded animation (checked below), so the result arrives sooner.
   DecoderOptions decoder_options;
   decoder_options.progress = {ProgressForwarder(target, 0.8, 0.9), cancel};
-  const Clock::time_point decode_start = Clock::now();
-  StatusOr<DecodedAnimation> decoded = Decode(outcome->bytes, decoder_options);
-  outcome->decode_seconds = SecondsSince(decode_start);
+  const std::span<const uint8_t> bytes = outcome->bytes;
+  std::future<std::pair<StatusOr<DecodedAnimation>, double>> decoding =
+      std::async(std::launch::async, [bytes, decoder_options] {
+        LowerThisThreadsPriority();
+        const Clock::time_point start = Clock::now();
+        StatusOr<DecodedAnimation> decoded = Decode(bytes, decoder_options);
+        return std::make_pair(std::move(decoded), SecondsSince(start));
+      });
+  const Clock::time_point measure_start = Clock::now();
+  StatusOr<ErrorAnalysis> analysis =
+      AnalyzeError(original, encoded->reconstruction, MeasureOptions{}, false, true);
+  outcome->measure_seconds = SecondsSince(measure_start);
+  auto [decoded, decode_seconds] = decoding.get();
+  outcome->decode_seconds = decode_seconds;
   if (!decoded.ok()) return decoded.status();
+  if (!analysis.ok()) return analysis.status();
+  if (decoded->animation.positions != encoded->reconstruction.positions) {
+    return InternalError("the decoder's output differs from the encoder's reconstruction");
+  }
   outcome->partition = std::move(decoded->partition);
   const VertexWeights& weights = decoded->weights;
   outcome->own_weight.assign(static_cast<size_t>(original.vertex_count), 1.0f);
@@ -127,12 +146,6 @@ StatusOr<std::shared_ptr<EncodeOutcome>> RunJob(Encoder& encoder, const Animatio
   }
   outcome->decoded = std::make_shared<const Animation>(std::move(decoded->animation));
   if (cancel->cancelled()) return CancelledError("re-encode cancelled");
-
-  const Clock::time_point measure_start = Clock::now();
-  StatusOr<ErrorAnalysis> analysis =
-      AnalyzeError(original, *outcome->decoded, MeasureOptions{}, false, true);
-  outcome->measure_seconds = SecondsSince(measure_start);
-  if (!analysis.ok()) return analysis.status();
   outcome->measures = analysis->measures;
   outcome->maps = std::move(analysis->maps);
   return outcome;
