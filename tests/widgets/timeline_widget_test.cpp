@@ -431,6 +431,22 @@ class TimelineWidgetTest : public QObject {
     QCOMPARE(QColor(low).rgb(), strip.palette().color(QPalette::Base).rgb());
   }
 
+  void nonFiniteValuesAreDrawnAsZero() {
+    ErrorCurveStrip strip;
+    std::vector<float> values(20, 1.0f);
+    values[5] = std::numeric_limits<float>::quiet_NaN();
+    values[6] = std::numeric_limits<float>::infinity();
+    strip.setValues(values, "KG");
+    strip.setCurrentFrame(19);
+    strip.resize(200, ErrorCurveStrip::kPreferredHeight);
+    const QImage image = strip.grab().toImage();
+    const int y = 5;
+    QVERIFY(famc::testing::MaxChannelDifference(image.pixel(strip.xForFrame(15), y),
+                                                strip.palette().color(QPalette::Base).rgb()) > 30);
+    QCOMPARE(QColor(image.pixel(strip.xForFrame(5) + 2, y)).rgb(),
+             strip.palette().color(QPalette::Base).rgb());
+  }
+
   void paintedMarkerMovesWithCurrentFrame() {
     ErrorCurveStrip strip;
     strip.setValues(std::vector<float>(20, 0.0f), "KG");

@@ -17,7 +17,6 @@ float FiniteOrZero(float value) { return std::isfinite(value) ? value : 0.0f; }
 ErrorCurveStrip::ErrorCurveStrip(QWidget* parent) : QWidget(parent) {
   setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
   setFocusPolicy(Qt::NoFocus);
-  setMouseTracking(false);
 }
 
 void ErrorCurveStrip::setValues(std::vector<float> values, const QString& label) {
