@@ -163,6 +163,16 @@ class VertexInfoPanelTest : public QObject {
     QCOMPARE(panel->frame(), 0);
   }
 
+  void clusterIsShownWhenTheOriginalComesLast() {
+    VertexInfoPanel panel;
+    panel.setOutcome(outcome_);
+    panel.setVertex(kVertex);
+    QCOMPARE(panel.text(Field::kCluster), QString("-"));  // no original yet
+    panel.setOriginal(sphere_);
+    QVERIFY(panel.text(Field::kCluster).startsWith(QString::number(outcome_->partition[kVertex])));
+    QCOMPARE(static_cast<int>(panel.errorCurve()->values().size()), sphere_->frame_count);
+  }
+
   void clearingTheOriginalClears() {
     auto panel = MakePanel();
     panel->setOriginal(nullptr);

@@ -153,8 +153,8 @@ void VertexInfoPanel::setOutcome(std::shared_ptr<const EncodeOutcome> outcome) {
 
 void VertexInfoPanel::setOriginal(std::shared_ptr<const Animation> original) {
   original_ = std::move(original);
-  setFrame(frame_);
   RefreshCurve();
+  setFrame(frame_);  // clamps to the new frame count and refreshes
 }
 
 void VertexInfoPanel::setVertex(int vertex) {
@@ -176,10 +176,19 @@ QString VertexInfoPanel::text(Field field) const {
 
 bool VertexInfoPanel::HasVertex() const {
   return original_ != nullptr && vertex_ >= 0 && vertex_ < original_->vertex_count &&
-         frame_ < original_->frame_count;
+         original_->frame_count > 0;
 }
 
 void VertexInfoPanel::RefreshCurve() {
+  // The cluster and its size do not change with the frame: counted here, not per frame.
+  cluster_text_.clear();
+  if (HasVertex() && outcome_ != nullptr &&
+      static_cast<size_t>(vertex_) < outcome_->partition.size()) {
+    const std::vector<int32_t>& partition = outcome_->partition;
+    const int32_t cluster = partition[static_cast<size_t>(vertex_)];
+    const auto size = std::count(partition.begin(), partition.end(), cluster);
+    cluster_text_ = tr("%1 (%2 vertices)").arg(cluster).arg(size);
+  }
   std::vector<float> values;
   if (HasVertex() && outcome_ != nullptr) {
     const VertexErrorMaps& maps = outcome_->maps;
@@ -193,7 +202,7 @@ void VertexInfoPanel::RefreshCurve() {
 
 void VertexInfoPanel::Refresh() {
   for (QLabel* label : labels_) label->setText(kMissing);
-  if (!HasVertex()) return;
+  if (!HasVertex() || frame_ >= original_->frame_count) return;
   const auto set = [this](Field field, const QString& text) {
     labels_[static_cast<size_t>(field)]->setText(text);
   };
@@ -214,12 +223,7 @@ void VertexInfoPanel::Refresh() {
   if (!std::isnan(displacement)) set(Field::kDisplacement, FormatError(displacement));
   if (!std::isnan(sigma)) set(Field::kLocalSted, FormatError(sigma));
   if (!std::isnan(ted)) set(Field::kTemporalError, FormatError(ted));
-  const std::vector<int32_t>& partition = outcome_->partition;
-  if (static_cast<size_t>(vertex_) < partition.size()) {
-    const int32_t cluster = partition[static_cast<size_t>(vertex_)];
-    const auto size = std::count(partition.begin(), partition.end(), cluster);
-    set(Field::kCluster, tr("%1 (%2 vertices)").arg(cluster).arg(size));
-  }
+  if (!cluster_text_.isEmpty()) set(Field::kCluster, cluster_text_);
   if (static_cast<size_t>(vertex_) < outcome_->own_weight.size()) {
     set(Field::kOwnWeight,
         QString::number(outcome_->own_weight[static_cast<size_t>(vertex_)], 'f', 3));

@@ -89,6 +89,8 @@ class VertexInfoPanel : public QWidget {
 
  private:
   void Refresh();
+  // Recomputes what depends on the vertex, outcome and original but not on the frame: the error
+  // curve and the cluster read-out.
   void RefreshCurve();
   bool HasVertex() const;
 
@@ -97,6 +99,7 @@ class VertexInfoPanel : public QWidget {
   int vertex_ = -1;
   int frame_ = 0;
   std::vector<QLabel*> labels_;  // indexed by Field
+  QString cluster_text_;         // empty when unknown
   VertexErrorCurve* curve_ = nullptr;
 };
 
