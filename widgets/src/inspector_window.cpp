@@ -28,8 +28,11 @@
 #include "famc/widgets/heatmap_presenter.h"
 #include "famc/widgets/rd_chart.h"
 #include "famc/widgets/readouts_panel.h"
+#include "famc/widgets/report.h"
 #include "famc/widgets/screenshot_sidecar.h"
 #include "famc/widgets/timeline_widget.h"
+#include "famc/widgets/vertex_info_panel.h"
+#include "famc/widgets/vertex_picker.h"
 
 namespace famc::widgets {
 
@@ -119,7 +122,9 @@ InspectorWindow::InspectorWindow(AnimationLoader loader, QWidget* parent)
   connect(&watcher_, &QFutureWatcher<std::shared_ptr<LoadResult>>::finished, this,
           &InspectorWindow::OnLoadFinished);
   CreateEncodeDocks();
+  CreateInspectionDocks();
   CreateActions();
+  CreateHelpMenu();
   setAcceptDrops(true);
   resize(1280, 760);
   RestoreSettings();
@@ -213,6 +218,11 @@ void InspectorWindow::OnEncodeResult() {
   readouts_->setOutcome(*outcome);
   heatmap_presenter_->setFrame(timeline_->frame());
   heatmap_presenter_->setOutcome(outcome);
+  vertex_info_->setOutcome(outcome);
+  const std::vector<double> per_frame = PerFrameRmsDisplacement(outcome->maps);
+  (void)timeline_->setErrorCurve(std::vector<float>(per_frame.begin(), per_frame.end()),
+                                 tr("RMS displacement / diagonal"));
+  UpdateHistogram();
   rd_chart_->setCurrentPoint(outcome->stats.bpfv_no_key, outcome->measures.kg);
   if (outcome->target_bpfv > 0) {
     // Show the parameters the rate control chose (the controls are disabled meanwhile).
@@ -244,6 +254,11 @@ Status InspectorWindow::setOriginal(std::shared_ptr<const Animation> animation) 
   if (!keep_camera_on_load_) resetCamera();
   readouts_->clear();
   heatmap_presenter_->setOutcome(nullptr);
+  vertex_info_->setOutcome(nullptr);
+  vertex_info_->setOriginal(animation);
+  vertex_picker_->setHighlightedVertex(-1);
+  timeline_->setErrorCurve({}, QString());
+  UpdateHistogram();
   rd_chart_->setOriginal(animation);
   encode_controller_->setOriginal(animation);
   encode_controller_->requestEncode(encode_panel_->options(), encode_panel_->targetBpfv());

@@ -54,6 +54,9 @@ void InspectorWindow::CreateFileMenu() {
   QAction* export_decoded = file->addAction(tr("Export &Decoded Animation..."), this,
                                             &InspectorWindow::showExportDecodedDialog);
   export_decoded->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
+  QAction* export_report =
+      file->addAction(tr("Export &Report..."), this, &InspectorWindow::showExportReportDialog);
+  export_report->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E));
   file->addSeparator();
   QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
   quit->setShortcut(QKeySequence::Quit);

@@ -42,6 +42,9 @@ namespace famc::widgets {
 
 class AnimationView;
 class EncodeController;
+class ErrorHistogram;
+class VertexInfoPanel;
+class VertexPicker;
 class EncodePanel;
 class HeatmapPanel;
 class HeatmapPresenter;
@@ -103,6 +106,9 @@ class InspectorWindow : public QMainWindow {
   HeatmapPanel* heatmapPanel() const { return heatmap_panel_; }
   HeatmapPresenter* heatmapPresenter() const { return heatmap_presenter_; }
   RdChart* rdChart() const { return rd_chart_; }
+  ErrorHistogram* errorHistogram() const { return histogram_; }
+  VertexInfoPanel* vertexInfoPanel() const { return vertex_info_; }
+  VertexPicker* vertexPicker() const { return vertex_picker_; }
   // The status-bar label with the state of the live re-encode (progress, errors).
   QLabel* encodeStatusLabel() const { return encode_status_; }
   // The path of the animation shown (empty for in-memory ones).
@@ -114,6 +120,8 @@ class InspectorWindow : public QMainWindow {
   void showOpenFolderDialog();
   void showExportScreenshotDialog();
   void showExportDecodedDialog();
+  void showExportReportDialog();
+  void showShortcutCheatSheet();
   // Opens the shown path again (keeping the camera); does nothing without one.
   void reload();
   // kFlip: swaps the shown side; other modes: switches to kFlip showing the decoded side.
@@ -141,6 +149,10 @@ class InspectorWindow : public QMainWindow {
   void RebuildRecentMenu();
   void ApplyViewMode();
   void CreateEncodeDocks();
+  void CreateInspectionDocks();
+  void CreateHelpMenu();
+  void UpdateHistogram();
+  void OnVertexPicked(int vertex);
   QDockWidget* AddDock(const QString& title, const char* name, QWidget* body,
                        Qt::DockWidgetArea area);
   void OnEncodeResult();
@@ -166,6 +178,11 @@ class InspectorWindow : public QMainWindow {
   HeatmapPanel* heatmap_panel_;
   HeatmapPresenter* heatmap_presenter_;
   RdChart* rd_chart_;
+  ErrorHistogram* histogram_ = nullptr;
+  QDockWidget* histogram_dock_ = nullptr;
+  VertexInfoPanel* vertex_info_ = nullptr;
+  QDockWidget* vertex_dock_ = nullptr;
+  VertexPicker* vertex_picker_ = nullptr;
   QMenu* recent_menu_ = nullptr;
   std::array<QAction*, 3> view_mode_actions_{};
   RecentFiles recent_files_;
