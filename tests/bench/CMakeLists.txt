@@ -3,6 +3,7 @@ find_package(benchmark REQUIRED)
 # the smoke tests below run each one briefly so that CI keeps them working).
 file(GLOB FAMC_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
 list(FILTER FAMC_BENCH_SOURCES EXCLUDE REGEX "bench_improvements\\.cpp$")  # plain main, below
+list(FILTER FAMC_BENCH_SOURCES EXCLUDE REGEX "bench_playback\\.cpp$")  # Qt program, below
 foreach(src ${FAMC_BENCH_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
@@ -45,3 +46,17 @@ target_link_libraries(famc_bench_test PRIVATE famc_bench_adapters GTest::gtest G
 target_include_directories(famc_bench_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/famc_bench)
 famc_test_defines(famc_bench_test)
 gtest_discover_tests(famc_bench_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS bench)
+
+# bench_playback: playback frame rate of two AnimationViews (Qt program, needs X: xvfb-run). The
+# smoke test plays the bundled sample once.
+if(FAMC_BUILD_GUI)
+  find_package(nlohmann_json REQUIRED)
+  add_executable(bench_playback ${CMAKE_CURRENT_SOURCE_DIR}/bench_playback.cpp)
+  target_link_libraries(bench_playback PRIVATE famc::widgets nlohmann_json::nlohmann_json)
+  famc_test_defines(bench_playback)
+  add_dependencies(bench_playback famc_sample)
+  add_test(NAME bench_smoke.bench_playback
+           COMMAND bench_playback ${CMAKE_BINARY_DIR}/sample/sample.pc2 --passes 1 --overlay)
+  set_tests_properties(bench_smoke.bench_playback PROPERTIES LABELS "bench;gui" TIMEOUT 120
+                       RESOURCE_LOCK display RUN_SERIAL TRUE)
+endif()
