@@ -1,5 +1,9 @@
+#include <QChart>
 #include <QChartView>
+#include <QGraphicsLayout>
+#include <QGraphicsScene>
 #include <QLineSeries>
+#include <QPainter>
 #include <algorithm>
 #include <string>
 
@@ -31,12 +35,29 @@ StatusOr<std::vector<int>> ChosenFrames(const std::vector<int>& requested, int f
   return frames;
 }
 
-QImage GrabRdChart(RdChart& chart) {
+// The chart at `size` whatever the size of its dock: the QChart is resized for the render and
+// restored (the QChartView only resizes it on its own resize events).
+QImage RenderRdChart(RdChart& chart, QSize size) {
   if (chart.currentFrontSeries()->count() == 0 && chart.originalFrontSeries()->count() == 0) {
     return {};
   }
   auto* view = chart.findChild<QChartView*>();
-  return (view != nullptr ? view->grab() : chart.grab()).toImage();
+  if (view == nullptr || view->chart() == nullptr) return chart.grab().toImage();
+  QChart* qchart = view->chart();
+  const QSizeF shown = qchart->size();
+  qchart->resize(size);
+  if (qchart->layout() != nullptr) qchart->layout()->activate();
+  QImage image(size, QImage::Format_RGB32);
+  image.fill(Qt::white);
+  {
+    QPainter painter(&image);
+    painter.setRenderHint(QPainter::Antialiasing);
+    qchart->scene()->render(&painter, QRectF(QPointF(0, 0), size),
+                            qchart->mapRectToScene(qchart->rect()));
+  }
+  qchart->resize(shown);
+  if (qchart->layout() != nullptr) qchart->layout()->activate();
+  return image;
 }
 
 // Restores the window's frame and heatmap settings however CollectReport returns.
@@ -77,7 +98,7 @@ StatusOr<ReportContent> CollectReport(InspectorWindow& window, const ReportOptio
   content.stats = outcome->stats;
   content.measures = outcome->measures;
   content.frame_errors = PerFrameRmsDisplacement(outcome->maps);
-  content.frame_error_label = "RMS |p - p̂| / bbox diagonal";
+  content.frame_error_label = "RMS displacement / bbox diagonal";
 
   {
     ViewStateGuard guard(window);
@@ -100,7 +121,8 @@ StatusOr<ReportContent> CollectReport(InspectorWindow& window, const ReportOptio
     }
     content.heatmap_range = heatmap.currentRange();
   }
-  if (options.include_rd_chart) content.rd_chart = GrabRdChart(*window.rdChart());
+  if (options.include_rd_chart)
+    content.rd_chart = RenderRdChart(*window.rdChart(), QSize(720, 420));
   return content;
 }
 

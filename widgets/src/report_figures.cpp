@@ -47,7 +47,8 @@ QImage RenderFrameErrorPlot(const std::vector<double>& values, const QString& y_
   QImage image(size, QImage::Format_RGB32);
   image.fill(Qt::white);
   QPainter painter(&image);  // axes and markers crisp; only the curve antialiased
-  const QRect plot(70, 20, size.width() - 90, size.height() - 60);
+  const int line = painter.fontMetrics().height();  // y label on top, ticks and "frame" below
+  const QRect plot(70, 8 + 2 * line, size.width() - 90, size.height() - 16 - 5 * line);
   painter.setPen(QPen(Qt::black, 1));
   painter.drawRect(plot);
 
@@ -82,13 +83,7 @@ QImage RenderFrameErrorPlot(const std::vector<double>& values, const QString& y_
   painter.drawText(
       QRect(plot.left(), size.height() - metrics.height() - 4, plot.width(), metrics.height()),
       Qt::AlignCenter, "frame");
-  painter.save();
-  painter.translate(14, plot.center().y());
-  painter.rotate(-90);
-  painter.drawText(
-      QRect(-plot.height() / 2, -metrics.height() / 2, plot.height(), metrics.height()),
-      Qt::AlignCenter, y_label);
-  painter.restore();
+  painter.drawText(QRect(8, 2, size.width() - 16, metrics.height()), Qt::AlignLeft, y_label);
 
   painter.setPen(QPen(QColor(200, 40, 40), 1, Qt::DashLine));
   for (int frame : marked_frames) {
