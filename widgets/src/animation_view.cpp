@@ -10,7 +10,6 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
-#include <vtkPolyDataNormals.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkScalarBarActor.h>
@@ -80,20 +79,17 @@ AnimationView::AnimationView(QWidget* parent) : VtkViewWidget(parent) {
   surface_->SetPoints(points);
   surface_->SetPolys(vtkNew<vtkCellArray>());
 
-  // Smooth vertex normals, recomputed when the points change; no splitting or re-orienting, so
-  // output vertex i stays input vertex i (scalars line up).
-  normals_->SetInputData(surface_);
-  normals_->SplittingOff();
-  normals_->ConsistencyOff();
-  normals_->AutoOrientNormalsOff();
-  normals_->ComputeCellNormalsOff();
-  normals_->ComputePointNormalsOn();
+  // Smooth vertex normals, written by UpdateNormals() into this array each frame (a
+  // vtkPolyDataNormals filter would build a new output, cell links and index buffers per frame).
+  normals_->SetName("Normals");
+  normals_->SetNumberOfComponents(3);
+  surface_->GetPointData()->SetNormals(normals_);
 
   lookup_table_->SetHueRange(0.667, 0.0);
   lookup_table_->SetNumberOfTableValues(256);
   lookup_table_->Build();
 
-  mapper_->SetInputConnection(normals_->GetOutputPort());
+  mapper_->SetInputData(surface_);
   mapper_->SetLookupTable(lookup_table_);
   mapper_->SetScalarModeToUsePointFieldData();
   mapper_->SelectColorArray(kScalarsName);
@@ -170,6 +166,7 @@ void AnimationView::UploadConnectivity() {
   const bool empty = animation_ == nullptr || animation_->frame_count == 0;
   const vtkIdType vertices = empty ? 0 : animation_->vertex_count;
   surface_->GetPoints()->SetNumberOfPoints(vertices);
+  normals_->SetNumberOfTuples(vertices);
   vtkNew<vtkIdTypeArray> connectivity;
   vtkNew<vtkIdTypeArray> offsets;
   if (!empty) {
@@ -222,9 +219,43 @@ void AnimationView::setFrame(int frame) {
     std::memcpy(data->GetPointer(0), source.data(), source.size_bytes());
     data->Modified();
     points->Modified();
+    UpdateNormals();
   }
   UpdateOverlayPoints();
   requestRender();
+}
+
+// As vtkPolyDataNormals without splitting or re-orienting: each vertex normal is the sum of the
+// unit normals of its triangles, normalised (so output vertex i stays input vertex i).
+void AnimationView::UpdateNormals() {
+  const std::span<const float> p = animation_->frame(frame_);
+  float* n = normals_->GetPointer(0);
+  std::fill(n, n + p.size(), 0.0f);
+  for (const Triangle& t : animation_->triangles) {
+    const float* a = &p[3 * static_cast<size_t>(t[0])];
+    const float* b = &p[3 * static_cast<size_t>(t[1])];
+    const float* c = &p[3 * static_cast<size_t>(t[2])];
+    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+    const double v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    double cross[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+                       u[0] * v[1] - u[1] * v[0]};
+    const double length =
+        std::sqrt(cross[0] * cross[0] + cross[1] * cross[1] + cross[2] * cross[2]);
+    if (length == 0.0) continue;  // degenerate triangle: no direction
+    for (int k = 0; k < 3; ++k) {
+      float* target = n + 3 * static_cast<size_t>(t[k]);
+      for (int axis = 0; axis < 3; ++axis) target[axis] += static_cast<float>(cross[axis] / length);
+    }
+  }
+  for (size_t i = 0; i < p.size(); i += 3) {
+    const float length = std::sqrt(n[i] * n[i] + n[i + 1] * n[i + 1] + n[i + 2] * n[i + 2]);
+    if (length > 0.0f) {
+      n[i] /= length;
+      n[i + 1] /= length;
+      n[i + 2] /= length;
+    }
+  }
+  normals_->Modified();
 }
 
 Status AnimationView::setOverlayAnimation(std::shared_ptr<const Animation> other) {
@@ -355,11 +386,18 @@ Status AnimationView::setPointScalars(std::span<const float> values, double min_
     return InvalidArgumentError("scalar range [" + std::to_string(min_value) + ", " +
                                 std::to_string(max_value) + "] is empty or not finite");
   }
-  vtkNew<vtkFloatArray> array;
-  array->SetName(kScalarsName);
+  // Per-frame updates refill the existing array in place.
+  vtkFloatArray* array =
+      vtkFloatArray::SafeDownCast(surface_->GetPointData()->GetArray(kScalarsName));
+  if (array == nullptr) {
+    vtkNew<vtkFloatArray> added;
+    added->SetName(kScalarsName);
+    surface_->GetPointData()->AddArray(added);
+    array = added;
+  }
   array->SetNumberOfValues(static_cast<vtkIdType>(values.size()));
   std::copy(values.begin(), values.end(), array->GetPointer(0));
-  surface_->GetPointData()->AddArray(array);
+  array->Modified();
   surface_->Modified();
   mapper_->SetScalarRange(min_value, max_value);
   mapper_->ScalarVisibilityOn();

@@ -29,7 +29,6 @@ class vtkActor;
 class vtkFloatArray;
 class vtkLookupTable;
 class vtkPolyData;
-class vtkPolyDataNormals;
 class vtkPolyDataMapper;
 class vtkScalarBarActor;
 
@@ -112,6 +111,7 @@ class AnimationView : public VtkViewWidget {
  private:
   void UploadConnectivity();
   void ComputeBounds();
+  void UpdateNormals();
   void UpdateOverlayPoints();
   void UpdateDisplacementLines();
   void AttachOverlayActors();
@@ -122,7 +122,7 @@ class AnimationView : public VtkViewWidget {
   std::array<double, 6> bounds_{};
   double diagonal_ = 0;  // BoundingBoxDiagonal(*animation_)
   vtkNew<vtkPolyData> surface_;
-  vtkNew<vtkPolyDataNormals> normals_;
+  vtkNew<vtkFloatArray> normals_;  // point normals of surface_, recomputed per frame
   vtkNew<vtkPolyDataMapper> mapper_;
   vtkNew<vtkActor> actor_;
   vtkNew<vtkLookupTable> lookup_table_;
