@@ -215,6 +215,9 @@ int main(int argc, char** argv) {
       DisplacementError(*original, *right_animation, frame, diagonal, error);
       (void)right->setPointScalars(error, 0.0, 0.01, "Displacement |p - p̂| / bbox diagonal");
     }
+    // setFrame() skips an unchanged frame (one-frame inputs): schedule the repaint anyway.
+    left->requestRender();
+    right->requestRender();
     left_target = left->renderCount() + 1;
     right_target = right->renderCount() + 1;
     waiting = true;
