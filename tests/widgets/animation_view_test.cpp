@@ -13,6 +13,7 @@
 
 #include "famc/widgets/animation_view.h"
 #include "gui_test_support.h"
+#include "view_test_support.h"
 
 using famc::widgets::AnimationView;
 
@@ -23,14 +24,7 @@ class AnimationViewTest : public QObject {
   std::shared_ptr<const famc::Animation> sphere_ =
       std::make_shared<const famc::Animation>(famc::testing::MakeRipplingSphere());
 
-  std::unique_ptr<AnimationView> MakeView() {
-    auto view = std::make_unique<AnimationView>();
-    const famc::Status status = view->setAnimation(sphere_);
-    if (!status.ok()) qWarning("%s", status.ToString().c_str());
-    std::array<AnimationView*, 1> views = {view.get()};
-    famc::widgets::ResetCameraToAnimations(views);
-    return view;
-  }
+  std::unique_ptr<AnimationView> MakeView() { return famc::testing::MakeFittedView(sphere_); }
 
  private slots:
   void showsFrameZeroAfterSetAnimation() {

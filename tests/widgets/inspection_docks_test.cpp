@@ -1,7 +1,6 @@
 // InspectorWindow's inspection wiring: histogram, vertex picking into the Vertex dock, the
 // timeline's error curve, the ±10/Home/End shortcuts and the shortcut cheat sheet.
 #include <vtkCamera.h>
-#include <vtkGenericRenderWindowInteractor.h>
 #include <vtkRenderer.h>
 
 #include <QApplication>
@@ -22,6 +21,7 @@
 #include "famc/widgets/vertex_info_panel.h"
 #include "famc/widgets/vertex_picker.h"
 #include "gui_test_support.h"
+#include "view_test_support.h"
 
 using famc::widgets::EncodeController;
 using famc::widgets::InspectorWindow;
@@ -32,19 +32,6 @@ famc::widgets::AnimationLoader NoLoader() {
   return [](const std::filesystem::path&, const famc::ProgressContext&) {
     return famc::StatusOr<famc::Animation>(famc::NotFoundError("unused"));
   };
-}
-
-// Where vertex `v` of the view's animation appears (logical widget pixels, top-left origin).
-QPoint ScreenPosition(famc::widgets::AnimationView& view, int v) {
-  const float* p = view.animation()->position(view.frame(), v);
-  vtkRenderer* renderer = view.renderer();
-  renderer->SetWorldPoint(p[0], p[1], p[2], 1.0);
-  renderer->WorldToDisplay();
-  double display[3];
-  renderer->GetDisplayPoint(display);
-  const int height = view.interactor()->GetSize()[1];
-  const qreal ratio = view.devicePixelRatioF();
-  return QPoint(qRound(display[0] / ratio), qRound((height - 1 - display[1]) / ratio));
 }
 
 }  // namespace
@@ -124,7 +111,8 @@ class InspectionDocksTest : public QObject {
       if (p[2] > best_z && std::abs(p[1]) < 0.2) best_z = p[2], target = v;
     }
     QSignalSpy picked(window.vertexPicker(), &famc::widgets::VertexPicker::vertexPicked);
-    QTest::mouseClick(view, Qt::LeftButton, Qt::NoModifier, ScreenPosition(*view, target));
+    QTest::mouseClick(view, Qt::LeftButton, Qt::NoModifier,
+                      famc::testing::ScreenPosition(*view, target));
     QTRY_COMPARE(picked.count(), 1);
     const int vertex = picked.at(0).at(0).toInt();
     famc::widgets::VertexInfoPanel* panel = window.vertexInfoPanel();

@@ -14,26 +14,14 @@
 #include "famc/widgets/animation_view.h"
 #include "famc/widgets/vertex_picker.h"
 #include "gui_test_support.h"
+#include "view_test_support.h"
 
+using famc::testing::ScreenPosition;
 using famc::widgets::AnimationView;
 using famc::widgets::PickVertex;
 using famc::widgets::VertexPicker;
 
 namespace {
-
-// The widget position (logical pixels, top-left origin) where `view` shows vertex `v` of its
-// animation at its current frame.
-QPoint ScreenPosition(AnimationView& view, int v) {
-  const float* p = view.animation()->position(view.frame(), v);
-  vtkRenderer* renderer = view.renderer();
-  renderer->SetWorldPoint(p[0], p[1], p[2], 1.0);
-  renderer->WorldToDisplay();
-  double display[3];
-  renderer->GetDisplayPoint(display);
-  const int height = view.interactor()->GetSize()[1];
-  const qreal ratio = view.devicePixelRatioF();
-  return QPoint(qRound(display[0] / ratio), qRound((height - 1 - display[1]) / ratio));
-}
 
 // True when `a` and `b` are the same vertex or corners of one triangle.
 bool SameOrAdjacent(const famc::Animation& animation, int a, int b) {
@@ -71,11 +59,8 @@ class VertexPickerTest : public QObject {
 
   // A shown view of the sphere, camera fitted, rendered once.
   std::unique_ptr<AnimationView> MakeView() {
-    auto view = std::make_unique<AnimationView>();
-    if (!view->setAnimation(sphere_).ok()) return nullptr;
-    if (!famc::testing::ShowAndWait(*view)) return nullptr;
-    std::array<AnimationView*, 1> views = {view.get()};
-    famc::widgets::ResetCameraToAnimations(views);
+    auto view = famc::testing::MakeFittedView(sphere_);
+    if (view->animation() == nullptr || !famc::testing::ShowAndWait(*view)) return nullptr;
     view->screenshot();
     return view;
   }
