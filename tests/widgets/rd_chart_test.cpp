@@ -1,4 +1,5 @@
 // RdChart: background sweeps give two Pareto fronts (rate up, KG down); the current point.
+#include <QComboBox>
 #include <QLabel>
 #include <QLineSeries>
 #include <QScatterSeries>
@@ -53,6 +54,33 @@ class RdChartTest : public QObject {
     RdChart chart;
     QVERIFY(!chart.compute(famc::EncoderOptions{}));
     QVERIFY(!chart.isComputing());
+  }
+
+  void stedAxisPlotsItsOwnFronts() {
+    RdChart chart;
+    QSignalSpy computed(&chart, &RdChart::computed);
+    chart.setOriginal(sphere_);
+    QVERIFY(chart.compute(famc::EncoderOptions{}));
+    QTRY_COMPARE_WITH_TIMEOUT(computed.count(), 1, 120000);
+    const QList<QPointF> kg_front = chart.currentFrontSeries()->points();
+    chart.setCurrentPoint(1.0, 0.5, 0.02);
+    chart.measureBox()->setCurrentIndex(1);  // as a user would
+    QCOMPARE(chart.measure(), famc::widgets::RdMeasure::kSted);
+    const QList<QPointF> sted_front = chart.currentFrontSeries()->points();
+    QVERIFY(IsFront(sted_front));
+    QVERIFY(IsFront(chart.originalFrontSeries()->points()));
+    QVERIFY(sted_front != kg_front);
+    QCOMPARE(chart.currentPointSeries()->points().first(), QPointF(1.0, 0.02));
+    chart.setMeasure(famc::widgets::RdMeasure::kKg);
+    QCOMPARE(chart.currentFrontSeries()->points(), kg_front);
+    QCOMPARE(chart.currentPointSeries()->points().first(), QPointF(1.0, 0.5));
+  }
+
+  void unknownStedHidesTheCurrentPointOnTheStedAxis() {
+    RdChart chart;
+    chart.setCurrentPoint(1.5, 0.3);
+    chart.setMeasure(famc::widgets::RdMeasure::kSted);
+    QVERIFY(chart.currentPointSeries()->points().isEmpty());
   }
 
   void marksTheCurrentPoint() {

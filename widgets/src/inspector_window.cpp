@@ -223,7 +223,8 @@ void InspectorWindow::OnEncodeResult() {
   (void)timeline_->setErrorCurve(std::vector<float>(per_frame.begin(), per_frame.end()),
                                  tr("RMS displacement / diagonal"));
   UpdateHistogram();
-  rd_chart_->setCurrentPoint(outcome->stats.bpfv_no_key, outcome->measures.kg);
+  rd_chart_->setCurrentPoint(outcome->stats.bpfv_no_key, outcome->measures.kg,
+                             outcome->measures.sted);
   if (outcome->target_bpfv > 0) {
     // Show the parameters the rate control chose (the controls are disabled meanwhile).
     encode_panel_->setOptions(outcome->options);
@@ -378,8 +379,24 @@ QImage InspectorWindow::screenshot() {
   return image;
 }
 
+ScreenshotContext InspectorWindow::CurrentScreenshotContext(ScreenshotViews views,
+                                                            int scale) const {
+  ScreenshotContext context;
+  context.input = current_path_;
+  context.frame = timeline_->frame();
+  context.views = views;
+  context.scale = scale;
+  context.camera = original_view_->camera();
+  context.outcome = encode_controller_->lastResult().get();
+  context.heatmap = heatmap_presenter_->settings();
+  context.colour_range = heatmap_presenter_->currentRange();
+  return context;
+}
+
 Status InspectorWindow::exportScreenshot(const QString& png_path, ScreenshotViews views,
                                          int scale) {
+  const ScreenshotContext context = CurrentScreenshotContext(views, scale);
+  FAMC_ASSIGN_OR_RETURN(const QString path, ExpandScreenshotName(png_path, context));
   QImage image;
   if (views == ScreenshotViews::kBoth) {
     StatusOr<QImage> left = RenderViewAtScale(*original_view_, scale);
@@ -393,16 +410,7 @@ Status InspectorWindow::exportScreenshot(const QString& png_path, ScreenshotView
     if (!single.ok()) return single.status();
     image = std::move(single).value();
   }
-  ScreenshotContext context;
-  context.input = current_path_;
-  context.frame = timeline_->frame();
-  context.views = views;
-  context.scale = scale;
-  context.camera = original_view_->camera();
-  context.outcome = encode_controller_->lastResult().get();
-  context.heatmap = heatmap_presenter_->settings();
-  context.colour_range = heatmap_presenter_->currentRange();
-  return SaveScreenshot(image, ScreenshotSidecar(context), png_path);
+  return SaveScreenshot(image, ScreenshotSidecar(context), path);
 }
 
 void InspectorWindow::closeEvent(QCloseEvent* event) {

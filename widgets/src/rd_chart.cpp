@@ -2,6 +2,7 @@
 
 #include <QChart>
 #include <QChartView>
+#include <QComboBox>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineSeries>
@@ -21,7 +22,7 @@ namespace famc::widgets {
 struct RdChart::Fronts {
   int64_t generation = 0;
   Status status = Status::Ok();
-  std::vector<RdPoint> current;
+  std::vector<RdPoint> current;  // every point of the sweeps
   std::vector<RdPoint> original;
 };
 
@@ -42,14 +43,27 @@ RdSweepOptions SmallSweep(const EncoderOptions& base, int32_t vertex_count) {
   sweep.qr_values = {4, 6, 8, 10, 12};
   sweep.qt_offsets = {2};
   sweep.qw_values = {base.qw};
-  sweep.measure_sted = false;
+  sweep.measure_sted = true;
   return sweep;
 }
 
-void Fill(QLineSeries* series, const std::vector<RdPoint>& front) {
-  QList<QPointF> points;
-  for (const RdPoint& p : front) points.append(QPointF(p.bpfv_no_key, p.kg));
-  series->replace(points);
+double MeasureOf(const RdPoint& point, RdMeasure measure) {
+  return measure == RdMeasure::kKg ? point.kg : point.sted;
+}
+
+// The Pareto front of `points` in (bpfv without key frame, measure), by increasing rate.
+void FillFront(QLineSeries* series, std::vector<RdPoint> points, RdMeasure measure) {
+  std::erase_if(points, [measure](const RdPoint& p) { return MeasureOf(p, measure) < 0; });
+  std::sort(points.begin(), points.end(), [measure](const RdPoint& a, const RdPoint& b) {
+    return a.bpfv_no_key != b.bpfv_no_key ? a.bpfv_no_key < b.bpfv_no_key
+                                          : MeasureOf(a, measure) < MeasureOf(b, measure);
+  });
+  QList<QPointF> front;
+  for (const RdPoint& p : points) {
+    const double value = MeasureOf(p, measure);
+    if (front.isEmpty() || value < front.back().y()) front.append(QPointF(p.bpfv_no_key, value));
+  }
+  series->replace(front);
 }
 
 }  // namespace
@@ -84,10 +98,18 @@ RdChart::RdChart(QWidget* parent) : QWidget(parent) {
   view_->setMinimumSize(320, 240);
   compute_button_ = new QPushButton(tr("Compute RD curves"), this);
   compute_button_->setObjectName("computeRdButton");
+  measure_box_ = new QComboBox(this);
+  measure_box_->setObjectName("rdMeasureBox");
+  measure_box_->addItem(tr("KG"), static_cast<int>(RdMeasure::kKg));
+  measure_box_->addItem(tr("STED"), static_cast<int>(RdMeasure::kSted));
+  connect(measure_box_, &QComboBox::currentIndexChanged, this, [this](int index) {
+    setMeasure(static_cast<RdMeasure>(measure_box_->itemData(index).toInt()));
+  });
   status_ = new QLabel(this);
   status_->setObjectName("rdStatusLabel");
   auto* row = new QHBoxLayout;
   row->addWidget(compute_button_);
+  row->addWidget(measure_box_);
   row->addWidget(status_, 1);
   auto* layout = new QVBoxLayout(this);
   layout->addWidget(view_, 1);
@@ -107,9 +129,10 @@ void RdChart::setOriginal(std::shared_ptr<const Animation> original) {
   pending_.reset();
   ++generation_;
   original_ = std::move(original);
-  current_front_->clear();
-  original_front_->clear();
-  current_point_->clear();
+  current_points_.clear();
+  original_points_.clear();
+  current_rate_ = current_kg_ = current_sted_ = -1;
+  Replot();
   status_->clear();
 }
 
@@ -156,8 +179,8 @@ void RdChart::StartPending() {
         fronts->status = b.status();
         return fronts;
       }
-      fronts->current = std::move(a->front);
-      fronts->original = std::move(b->front);
+      fronts->current = std::move(a->points);
+      fronts->original = std::move(b->points);
     } catch (const std::exception& e) {
       fronts->status = InternalError(std::string("RD sweep failed: ") + e.what());
     }
@@ -165,8 +188,30 @@ void RdChart::StartPending() {
   }));
 }
 
-void RdChart::setCurrentPoint(double bpfv_no_key, double kg) {
-  current_point_->replace(QList<QPointF>{QPointF(bpfv_no_key, kg)});
+void RdChart::setCurrentPoint(double bpfv_no_key, double kg, double sted) {
+  current_rate_ = bpfv_no_key;
+  current_kg_ = kg;
+  current_sted_ = sted;
+  Replot();
+}
+
+void RdChart::setMeasure(RdMeasure measure) {
+  measure_ = measure;
+  const int index = measure_box_->findData(static_cast<int>(measure));
+  if (index >= 0 && index != measure_box_->currentIndex()) measure_box_->setCurrentIndex(index);
+  kg_axis_->setTitleText(measure == RdMeasure::kKg ? tr("KG (%)") : tr("STED"));
+  Replot();
+}
+
+void RdChart::Replot() {
+  FillFront(current_front_, current_points_, measure_);
+  FillFront(original_front_, original_points_, measure_);
+  const double value = measure_ == RdMeasure::kKg ? current_kg_ : current_sted_;
+  if (current_rate_ >= 0 && value >= 0) {
+    current_point_->replace(QList<QPointF>{QPointF(current_rate_, value)});
+  } else {
+    current_point_->clear();
+  }
   FitAxes();
 }
 
@@ -184,11 +229,12 @@ void RdChart::OnFinished() {
     emit failed(message);
     return;
   }
-  Fill(current_front_, fronts->current);
-  Fill(original_front_, fronts->original);
-  FitAxes();
-  status_->setText(
-      tr("%1 + %2 Pareto points").arg(fronts->current.size()).arg(fronts->original.size()));
+  current_points_ = std::move(fronts->current);
+  original_points_ = std::move(fronts->original);
+  Replot();
+  status_->setText(tr("%1 + %2 Pareto points")
+                       .arg(current_front_->points().size())
+                       .arg(original_front_->points().size()));
   emit computed();
 }
 

@@ -3,9 +3,10 @@
 // On request (compute(), or the Compute button which emits computeRequested()) runs, on a
 // worker thread with its own famc::Encoder, two small RD sweeps of the original: one with the
 // current settings' improvements and one with original FAMC (every improvement off), and plots
-// their Pareto fronts as KG (percent) over bpfv without the key frame. setCurrentPoint() marks
-// the encode shown. A newer compute() or setOriginal() cancels the running sweep; the destructor
-// cancels and waits. GUI thread only.
+// their Pareto fronts over bpfv without the key frame, with KG (percent) or STED (dimensionless;
+// measureBox() / setMeasure()) on the vertical axis; each measure has its own front of the same
+// swept points. setCurrentPoint() marks the encode shown. A newer compute() or setOriginal()
+// cancels the running sweep; the destructor cancels and waits. GUI thread only.
 #pragma once
 
 #include <QFutureWatcher>
@@ -18,6 +19,7 @@
 #include "famc/rd_sweep.h"
 
 class QChart;
+class QComboBox;
 class QChartView;
 class QLabel;
 class QLineSeries;
@@ -30,6 +32,8 @@ class CancellationToken;
 }
 
 namespace famc::widgets {
+
+enum class RdMeasure { kKg = 0, kSted = 1 };
 
 class RdChart : public QWidget {
   Q_OBJECT
@@ -44,13 +48,17 @@ class RdChart : public QWidget {
   // Returns false (doing nothing) without an original.
   bool compute(const EncoderOptions& current);
   bool isComputing() const;
-  // Marks (bpfv without key frame, KG percent) as the current point.
-  void setCurrentPoint(double bpfv_no_key, double kg);
+  // Marks (bpfv without key frame, KG percent, STED; sted < 0: unknown) as the current point.
+  void setCurrentPoint(double bpfv_no_key, double kg, double sted = -1);
+  // The measure on the vertical axis (KG by default); replots the fronts and the current point.
+  void setMeasure(RdMeasure measure);
+  RdMeasure measure() const { return measure_; }
 
   QLineSeries* currentFrontSeries() const { return current_front_; }
   QLineSeries* originalFrontSeries() const { return original_front_; }
   QScatterSeries* currentPointSeries() const { return current_point_; }
   QPushButton* computeButton() const { return compute_button_; }
+  QComboBox* measureBox() const { return measure_box_; }
   QLabel* statusLabel() const { return status_; }
 
  signals:
@@ -63,6 +71,7 @@ class RdChart : public QWidget {
   void StartPending();
   void OnFinished();
   void FitAxes();
+  void Replot();
 
   std::shared_ptr<const Animation> original_;
   std::shared_ptr<CancellationToken> cancel_;
@@ -76,6 +85,10 @@ class RdChart : public QWidget {
   QValueAxis* rate_axis_;
   QValueAxis* kg_axis_;
   QPushButton* compute_button_;
+  QComboBox* measure_box_;
+  RdMeasure measure_ = RdMeasure::kKg;
+  std::vector<RdPoint> current_points_, original_points_;  // every swept point
+  double current_rate_ = -1, current_kg_ = -1, current_sted_ = -1;
   QLabel* status_;
   QFutureWatcher<std::shared_ptr<Fronts>> watcher_;
 };
