@@ -134,6 +134,41 @@ class ScreenshotExportTest : public QObject {
     const auto& result = *window.encodeController()->lastResult();
     QCOMPARE(json["measures"].toObject()["kg_percent"].toDouble(), result.measures.kg);
     QCOMPARE(json["parameters"].toObject()["qr"].toInt(), result.options.qr);
+    // A templated name is expanded with the same context.
+    const famc::Status templated = window.exportScreenshot(
+        dir.filePath("{input}_f{frame}_{views}@{scale}x_qr{qr}.png"), ScreenshotViews::kDecoded, 1);
+    QVERIFY2(templated.ok(), templated.message().c_str());
+    const QString expanded =
+        dir.filePath(QString("animation_f0002_decoded@1x_qr%1.png").arg(result.options.qr));
+    QVERIFY2(QFile::exists(expanded), qPrintable(expanded));
+    QVERIFY(QFile::exists(SidecarPath(expanded)));
+  }
+
+  void expandsScreenshotNameTokens() {
+    ScreenshotContext context;
+    context.input = "/data/cow/cow.pc2";
+    context.frame = 7;
+    context.views = ScreenshotViews::kOriginal;
+    context.scale = 4;
+    context.heatmap.quantity = HeatmapQuantity::kLocalSted;
+    const auto name =
+        ExpandScreenshotName("{input}-{frame}-{views}-{scale}x-{heatmap}-q{qr}", context);
+    QVERIFY(name.ok());
+    QCOMPARE(*name, QString("cow-0007-original-4x-local_sted-q-"));
+    const auto plain = ExpandScreenshotName("no tokens.png", context);
+    QCOMPARE(*plain, QString("no tokens.png"));
+    const auto date = ExpandScreenshotName("{date}", context);
+    QVERIFY(date.ok());
+    QCOMPARE(date->size(), 15);  // yyyyMMdd-HHmmss
+  }
+
+  void rejectsUnknownOrUnclosedTokens() {
+    const ScreenshotContext context;
+    const auto unknown = ExpandScreenshotName("shot_{colour}.png", context);
+    QCOMPARE(unknown.status().code(), famc::StatusCode::kInvalidArgument);
+    QVERIFY(QString::fromStdString(unknown.status().message()).contains("{colour}"));
+    const auto unclosed = ExpandScreenshotName("shot_{frame.png", context);
+    QCOMPARE(unclosed.status().code(), famc::StatusCode::kInvalidArgument);
   }
 };
 

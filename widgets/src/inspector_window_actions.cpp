@@ -1,6 +1,7 @@
 // InspectorWindow: menus, dialogs, recent files, drag and drop, exports.
 #include <QAction>
 #include <QActionGroup>
+#include <QDir>
 #include <QDragEnterEvent>
 #include <QDropEvent>
 #include <QFileDialog>
@@ -9,6 +10,7 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QMimeData>
+#include <QSettings>
 #include <QStatusBar>
 #include <QUrl>
 
@@ -167,10 +169,22 @@ void InspectorWindow::showExportScreenshotDialog() {
   const QString scale = QInputDialog::getItem(this, tr("Export Screenshot"), tr("Scale"),
                                               {"1", "2", "4"}, 0, false, &ok);
   if (!ok) return;
-  const QString path = QFileDialog::getSaveFileName(this, tr("Export Screenshot"), QString(),
-                                                    tr("PNG images (*.png)"));
+  // The suggested name is the stored template expanded; tokens typed into the name are expanded
+  // too (ExpandScreenshotName).
+  const ScreenshotViews chosen = ParseScreenshotViews(views).value();
+  QSettings settings;
+  const QString pattern =
+      settings.value("inspector/screenshotTemplate", kDefaultScreenshotTemplate).toString();
+  const QString folder = settings.value("inspector/screenshotFolder").toString();
+  StatusOr<QString> suggested =
+      ExpandScreenshotName(pattern, CurrentScreenshotContext(chosen, scale.toInt()));
+  const QString path = QFileDialog::getSaveFileName(
+      this, tr("Export Screenshot"),
+      QDir(folder).filePath(suggested.ok() ? *suggested : QString("screenshot.png")),
+      tr("PNG images (*.png)"));
   if (path.isEmpty()) return;
-  const Status status = exportScreenshot(path, ParseScreenshotViews(views).value(), scale.toInt());
+  settings.setValue("inspector/screenshotFolder", QFileInfo(path).absolutePath());
+  const Status status = exportScreenshot(path, chosen, scale.toInt());
   if (status.ok()) {
     encode_status_->setText(tr("Saved %1").arg(path));
   } else {

@@ -6,9 +6,7 @@
 
 namespace famc::widgets {
 
-namespace {
-
-const char* QuantityName(HeatmapQuantity quantity) {
+const char* HeatmapQuantityName(HeatmapQuantity quantity) {
   switch (quantity) {
     case HeatmapQuantity::kDisplacement:
       return "displacement";
@@ -25,6 +23,8 @@ const char* QuantityName(HeatmapQuantity quantity) {
   }
   return "none";
 }
+
+namespace {
 
 const char* RangePolicyName(RangePolicy policy) {
   switch (policy) {
@@ -66,7 +66,7 @@ QJsonObject ScreenshotSidecar(const ScreenshotContext& context) {
       {"scale", context.scale},
       {"camera", CameraToJson(context.camera)},
   };
-  QJsonObject heatmap{{"quantity", QuantityName(context.heatmap.quantity)},
+  QJsonObject heatmap{{"quantity", HeatmapQuantityName(context.heatmap.quantity)},
                       {"range_policy", RangePolicyName(context.heatmap.range)},
                       {"reversed", context.heatmap.reversed},
                       {"cluster_borders", context.heatmap.cluster_borders}};

@@ -25,6 +25,7 @@
 #include "famc/widgets/decoded_export.h"
 #include "famc/widgets/recent_files.h"
 #include "famc/widgets/screenshot_export.h"
+#include "famc/widgets/screenshot_sidecar.h"
 
 class QDockWidget;
 class QDragEnterEvent;
@@ -86,6 +87,7 @@ class InspectorWindow : public QMainWindow {
   QImage screenshot();
   // Renders `views` (side by side for kBoth) at `scale` (1, 2 or 4) and writes `png_path` plus
   // its JSON sidecar (input, parameters, frame, camera, colour range, measures), atomically.
+  // `png_path` may contain the tokens of ExpandScreenshotName (e.g. "{input}_f{frame}.png").
   Status exportScreenshot(const QString& png_path, ScreenshotViews views, int scale);
   // Writes the last encode result (decoded animation or .famc stream) to `path`; refuses to
   // overwrite the input. InvalidArgument before the first encode result.
@@ -156,6 +158,7 @@ class InspectorWindow : public QMainWindow {
   QDockWidget* AddDock(const QString& title, const char* name, QWidget* body,
                        Qt::DockWidgetArea area);
   void OnEncodeResult();
+  ScreenshotContext CurrentScreenshotContext(ScreenshotViews views, int scale) const;
   void OnLoadFinished();
   void ShowError(const QString& title, const QString& message);
   void SaveSettings() const;

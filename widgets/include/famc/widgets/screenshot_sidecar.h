@@ -11,6 +11,7 @@
 #include <QString>
 
 #include "famc/options.h"
+#include "famc/status.h"
 #include "famc/widgets/heatmap.h"
 #include "famc/widgets/screenshot_export.h"
 
@@ -32,6 +33,16 @@ struct ScreenshotContext {
 };
 
 QJsonObject EncoderOptionsToJson(const EncoderOptions& options);
+// "none", "displacement", "local_sted", "temporal_error", "cluster_id", "weight_w0".
+const char* HeatmapQuantityName(HeatmapQuantity quantity);
+// The default screenshot name template (see ExpandScreenshotName).
+inline constexpr const char* kDefaultScreenshotTemplate = "{input}_f{frame}_{views}@{scale}x.png";
+// Expands the tokens of a screenshot file name: {input} (the input's file name without
+// extension, "animation" when empty), {frame} (0-based, 4 digits), {views} (both, original,
+// decoded), {scale}, {qt}, {qw}, {qr}, {clusters} ("-" before the first encode), {mode}
+// (improved, original or custom), {heatmap} (HeatmapQuantityName), {date} (yyyyMMdd-HHmmss, local
+// time). Text outside braces is kept. InvalidArgument naming an unknown token or an unclosed brace.
+StatusOr<QString> ExpandScreenshotName(const QString& pattern, const ScreenshotContext& context);
 QJsonObject ScreenshotSidecar(const ScreenshotContext& context);
 
 }  // namespace famc::widgets
