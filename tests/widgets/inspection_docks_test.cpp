@@ -6,11 +6,13 @@
 #include <QApplication>
 #include <QDockWidget>
 #include <QSignalSpy>
+#include <QSpinBox>
 #include <QTableWidget>
 #include <QTest>
 
 #include "famc/widgets/animation_view.h"
 #include "famc/widgets/encode_controller.h"
+#include "famc/widgets/encode_panel.h"
 #include "famc/widgets/error_curve_strip.h"
 #include "famc/widgets/error_histogram.h"
 #include "famc/widgets/heatmap.h"
@@ -139,6 +141,24 @@ class InspectionDocksTest : public QObject {
     QTest::keyClick(&window, Qt::Key_Home);
     QCOMPARE(window.timeline()->frame(), 0);
     QCOMPARE(window.decodedView()->frame(), 0);
+  }
+
+  void arrowsInADockSpinBoxStayThere() {
+    InspectorWindow window(NoLoader());
+    QVERIFY(ShowEncoded(window));
+    window.activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(&window));
+    QSpinBox* qr = window.encodePanel()->qrSpinBox();
+    const int before = qr->value();
+    qr->setFocus();
+    QTRY_VERIFY(qr->hasFocus());
+    QTest::keyClick(qr, Qt::Key_Up);
+    QCOMPARE(qr->value(), before + 1);
+    QCOMPARE(window.timeline()->frame(), 0);
+    window.decodedView()->setFocus();
+    QTRY_VERIFY(window.decodedView()->hasFocus());
+    QTest::keyClick(window.decodedView(), Qt::Key_Up);
+    QCOMPARE(window.timeline()->frame(), 10);
   }
 
   void f1OpensTheShortcutCheatSheet() {

@@ -126,6 +126,7 @@ InspectorWindow::InspectorWindow(AnimationLoader loader, QWidget* parent)
   CreateActions();
   CreateHelpMenu();
   setAcceptDrops(true);
+  decoded_view_->setFocus();  // the transport shortcuts work from the start
   resize(1280, 760);
   RestoreSettings();
   RebuildRecentMenu();

@@ -97,7 +97,6 @@ void InspectorWindow::CreateViewMenu() {
 }
 
 void InspectorWindow::CreatePlaybackMenu() {
-  // Window-wide shortcuts: they win over the focused view's own key handling.
   QMenu* playback = menuBar()->addMenu(tr("&Playback"));
   QAction* play = playback->addAction(tr("Play / Pause"), timeline_, &TimelineWidget::togglePlay);
   play->setShortcut(QKeySequence(Qt::Key_Space));
@@ -106,7 +105,14 @@ void InspectorWindow::CreatePlaybackMenu() {
   QAction* previous =
       playback->addAction(tr("Previous Frame"), timeline_, &TimelineWidget::stepBackward);
   previous->setShortcut(QKeySequence(Qt::Key_Left));
-  for (QAction* action : {play, next, previous}) action->setShortcutContext(Qt::WindowShortcut);
+  for (QAction* action : {play, next, previous}) AddTransportShortcut(action);
+}
+
+void InspectorWindow::AddTransportShortcut(QAction* action) {
+  // Active while the focus is in the views or the timeline, so that Space, the arrows and
+  // Home/End keep working in the docks' check boxes, spin boxes and sliders.
+  action->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+  centralWidget()->addAction(action);
 }
 
 void InspectorWindow::RebuildRecentMenu() {

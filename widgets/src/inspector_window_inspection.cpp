@@ -88,7 +88,7 @@ void InspectorWindow::CreateHelpMenu() {
     for (const Step& step : steps) {
       QAction* action = playback->addAction(step.text, timeline_, step.slot);
       action->setShortcut(QKeySequence(step.key));
-      action->setShortcutContext(Qt::WindowShortcut);
+      AddTransportShortcut(action);
     }
   }
   QMenu* help = menuBar()->addMenu(tr("&Help"));

@@ -27,6 +27,7 @@
 #include "famc/widgets/screenshot_export.h"
 #include "famc/widgets/screenshot_sidecar.h"
 
+class QAction;
 class QDockWidget;
 class QDragEnterEvent;
 class QDropEvent;
@@ -148,6 +149,7 @@ class InspectorWindow : public QMainWindow {
   void CreateFileMenu();
   void CreateViewMenu();
   void CreatePlaybackMenu();
+  void AddTransportShortcut(QAction* action);
   void RebuildRecentMenu();
   void ApplyViewMode();
   void CreateEncodeDocks();
