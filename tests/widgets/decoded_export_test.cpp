@@ -31,9 +31,7 @@ std::vector<uint8_t> ReadBytes(const QString& path) {
 }
 
 famc::widgets::AnimationLoader NoLoader() {
-  return [](const std::filesystem::path&, const famc::ProgressContext&) {
-    return famc::StatusOr<famc::Animation>(famc::NotFoundError("unused"));
-  };
+  return famc::testing::FixedLoader(famc::NotFoundError("unused"));
 }
 
 }  // namespace

@@ -11,12 +11,18 @@
 #include <numbers>
 
 #include "famc/animation.h"
+#include "famc/widgets/animation_loader.h"
 #include "famc/widgets/surface_format.h"
 
 namespace famc::testing {
 
 // Runs before QTEST_MAIN constructs the QApplication (VTK needs a 3.2 core context).
 inline const bool kSurfaceFormatIsSet = (famc::widgets::SetDefaultSurfaceFormat(), true);
+
+// A loader that returns `result` for every path (for windows whose tests do not read files).
+inline widgets::AnimationLoader FixedLoader(StatusOr<Animation> result) {
+  return [result](const std::filesystem::path&, const ProgressContext&) { return result; };
+}
 
 // A UV sphere (radius ~1, `rings` x `segments`) whose radius ripples and which slides along +x
 // over `frames` frames: every frame differs in shape and position.

@@ -31,9 +31,7 @@ using famc::widgets::InspectorWindow;
 namespace {
 
 famc::widgets::AnimationLoader NoLoader() {
-  return [](const std::filesystem::path&, const famc::ProgressContext&) {
-    return famc::StatusOr<famc::Animation>(famc::NotFoundError("unused"));
-  };
+  return famc::testing::FixedLoader(famc::NotFoundError("unused"));
 }
 
 }  // namespace

@@ -57,6 +57,14 @@ class VertexPickerTest : public QObject {
   std::shared_ptr<const famc::Animation> sphere_ =
       std::make_shared<const famc::Animation>(famc::testing::MakeRipplingSphere(24, 32, 8));
 
+  // Empty when picking at vertex v's projection gives v or a neighbour; else what went wrong.
+  QString PickMismatch(AnimationView& view, int v) const {
+    const std::optional<int> picked = PickVertex(view, ScreenPosition(view, v));
+    if (!picked) return QString("nothing picked at vertex %1").arg(v);
+    if (!SameOrAdjacent(*sphere_, *picked, v)) return QString("%1 vs %2").arg(*picked).arg(v);
+    return {};
+  }
+
   // A shown view of the sphere, camera fitted, rendered once.
   std::unique_ptr<AnimationView> MakeView() {
     auto view = famc::testing::MakeFittedView(sphere_);
@@ -76,10 +84,8 @@ class VertexPickerTest : public QObject {
     auto view = MakeView();
     QVERIFY(view);
     const int v = FrontVertex(*sphere_, 0);
-    const std::optional<int> picked = PickVertex(*view, ScreenPosition(*view, v));
-    QVERIFY(picked.has_value());
-    QVERIFY2(SameOrAdjacent(*sphere_, *picked, v),
-             qPrintable(QString("%1 vs %2").arg(*picked).arg(v)));
+    const QString mismatch = PickMismatch(*view, v);
+    QVERIFY2(mismatch.isEmpty(), qPrintable(mismatch));
   }
 
   void picksAnOffCentreVertex() {
@@ -87,20 +93,16 @@ class VertexPickerTest : public QObject {
     QVERIFY(view);
     const int v = OffCentreVertex();
     QVERIFY(sphere_->position(0, v)[2] > 0);  // faces the camera
-    const std::optional<int> picked = PickVertex(*view, ScreenPosition(*view, v));
-    QVERIFY(picked.has_value());
-    QVERIFY2(SameOrAdjacent(*sphere_, *picked, v),
-             qPrintable(QString("%1 vs %2").arg(*picked).arg(v)));
+    const QString mismatch = PickMismatch(*view, v);
+    QVERIFY2(mismatch.isEmpty(), qPrintable(mismatch));
   }
 
   void picksAtTheCurrentFrame() {
     auto view = MakeView();
     QVERIFY(view);
     view->setFrame(6);  // no render in between: the pick must use frame 6's points
-    const int v = FrontVertex(*sphere_, 6);
-    const std::optional<int> picked = PickVertex(*view, ScreenPosition(*view, v));
-    QVERIFY(picked.has_value());
-    QVERIFY(SameOrAdjacent(*sphere_, *picked, v));
+    const QString mismatch = PickMismatch(*view, FrontVertex(*sphere_, 6));
+    QVERIFY2(mismatch.isEmpty(), qPrintable(mismatch));
   }
 
   void backgroundPicksNothing() {
