@@ -45,7 +45,8 @@ add_executable(famc_bench_test ${CMAKE_CURRENT_SOURCE_DIR}/famc_bench/tests/famc
 target_link_libraries(famc_bench_test PRIVATE famc_bench_adapters GTest::gtest GTest::gtest_main)
 target_include_directories(famc_bench_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/famc_bench)
 famc_test_defines(famc_bench_test)
-gtest_discover_tests(famc_bench_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS bench)
+gtest_discover_tests(famc_bench_test DISCOVERY_TIMEOUT 60
+                     PROPERTIES FIXTURES_REQUIRED shared_data LABELS bench)
 
 # bench_playback: playback frame rate of two AnimationViews (Qt program, needs X: xvfb-run). The
 # smoke test plays the bundled sample once.

@@ -136,7 +136,9 @@ void RdChart::setOriginal(std::shared_ptr<const Animation> original) {
   status_->clear();
 }
 
-bool RdChart::isComputing() const { return watcher_.isRunning() || pending_.has_value(); }
+// sweep_running_ stays true until OnFinished has handled the result (the watcher stops running a
+// moment before its finished signal is delivered).
+bool RdChart::isComputing() const { return sweep_running_ || pending_.has_value(); }
 
 bool RdChart::compute(const EncoderOptions& current) {
   if (!original_) return false;
@@ -159,6 +161,7 @@ void RdChart::StartPending() {
   progress.cancel = cancel_;
   std::shared_ptr<const Animation> original = original_;
   const int64_t generation = generation_;
+  sweep_running_ = true;
   watcher_.setFuture(QtConcurrent::run([original, current, progress, generation]() {
     auto fronts = std::make_shared<Fronts>();
     fronts->generation = generation;
@@ -216,6 +219,7 @@ void RdChart::Replot() {
 }
 
 void RdChart::OnFinished() {
+  sweep_running_ = false;
   std::shared_ptr<Fronts> fronts = watcher_.result();
   if (pending_) {
     StartPending();

@@ -76,6 +76,7 @@ class RdChart : public QWidget {
   std::shared_ptr<const Animation> original_;
   std::shared_ptr<CancellationToken> cancel_;
   std::optional<EncoderOptions> pending_;
+  bool sweep_running_ = false;
   int64_t generation_ = 0;  // bumped by setOriginal: older sweeps' results are dropped
   QChart* chart_;
   QChartView* view_;
