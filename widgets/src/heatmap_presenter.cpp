@@ -34,7 +34,7 @@ void HeatmapPresenter::setSettings(const HeatmapSettings& settings) {
 
 void HeatmapPresenter::setFrame(int frame) {
   frame_ = frame;
-  if (IsPerFrame(settings_.quantity)) Apply();
+  if (IsPerFrame(settings_.quantity)) Apply(/*new_frame_only=*/true);
 }
 
 void HeatmapPresenter::ConfigureLookupTable(AnimationView* view) const {
@@ -58,7 +58,7 @@ void HeatmapPresenter::ConfigureLookupTable(AnimationView* view) const {
   table->SetTableRange(range_.min, range_.max);
 }
 
-void HeatmapPresenter::Apply() {
+void HeatmapPresenter::Apply(bool new_frame_only) {
   if (!outcome_ || settings_.quantity == HeatmapQuantity::kNone) {
     for (AnimationView* view : views_) {
       if (view->hasPointScalars()) view->clearPointScalars();
@@ -66,7 +66,11 @@ void HeatmapPresenter::Apply() {
     return;
   }
   const std::vector<float> values = HeatmapValues(*outcome_, settings_.quantity, frame_);
-  const ScalarRange range = HeatmapRange(*outcome_, settings_, frame_);
+  // A new frame changes the range only under the per-frame policy (the global one scans every
+  // frame), and never the lookup tables' colours.
+  const bool range_follows_frame = settings_.range == RangePolicy::kPerFrame;
+  const ScalarRange range =
+      new_frame_only && !range_follows_frame ? range_ : HeatmapRange(*outcome_, settings_, frame_);
   const bool range_changed = range.min != range_.min || range.max != range_.max;
   range_ = range;
   const QString title = HeatmapTitle(settings_.quantity);
@@ -75,7 +79,7 @@ void HeatmapPresenter::Apply() {
       view->clearPointScalars();
       continue;
     }
-    ConfigureLookupTable(view);
+    if (!new_frame_only) ConfigureLookupTable(view);
     view->requestRender();
   }
   if (range_changed) emit rangeChanged(range_.min, range_.max);

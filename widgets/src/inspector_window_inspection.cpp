@@ -39,8 +39,6 @@ void InspectorWindow::CreateInspectionDocks() {
     vertex_info_->setFrame(frame);
     UpdateHistogram();
   });
-  connect(heatmap_presenter_, &HeatmapPresenter::rangeChanged, this,
-          &InspectorWindow::UpdateHistogram);
   connect(heatmap_panel_, &HeatmapPanel::settingsChanged, this, &InspectorWindow::UpdateHistogram);
 }
 

@@ -40,7 +40,8 @@ class HeatmapPresenter : public QObject {
   void rangeChanged(double min_value, double max_value);
 
  private:
-  void Apply();
+  // new_frame_only: only the frame changed since the last Apply (same outcome and settings).
+  void Apply(bool new_frame_only = false);
   void ConfigureLookupTable(AnimationView* view) const;
 
   std::array<AnimationView*, 2> views_;

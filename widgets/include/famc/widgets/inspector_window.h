@@ -185,6 +185,8 @@ class InspectorWindow : public QMainWindow {
   RdChart* rd_chart_;
   ErrorHistogram* histogram_ = nullptr;
   QDockWidget* histogram_dock_ = nullptr;
+  int64_t histogram_range_request_ = 0;  // EncodeOutcome::request_id histogram_range_ is of
+  ScalarRange histogram_range_;
   VertexInfoPanel* vertex_info_ = nullptr;
   QDockWidget* vertex_dock_ = nullptr;
   VertexPicker* vertex_picker_ = nullptr;
