@@ -6,7 +6,7 @@
 
 #include "entropy/binarization.h"
 #include "entropy/cabac.h"
-#include "../../codec/src/crc32.h"
+#include "bitstream/crc32.h"
 
 namespace famc {
 namespace {
