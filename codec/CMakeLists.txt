@@ -21,7 +21,10 @@ target_sources(famc_codec PRIVATE  # transforms/
 target_sources(famc_codec PRIVATE  # weights/
   src/weights/skinning_prediction.cpp src/weights/skinning_weights.cpp)
 target_sources(famc_codec PRIVATE  # residuals/
-  src/residuals/residual_coder.cpp)
+  src/residuals/coefficient_coder.cpp src/residuals/ld_coder.cpp src/residuals/ld_layers.cpp
+  src/residuals/ld_predictors.cpp src/residuals/lifting.cpp src/residuals/residual_coder.cpp
+  src/residuals/residual_segment.cpp src/residuals/time_transform.cpp
+  src/residuals/transform_coder.cpp)
 target_sources(famc_codec PRIVATE  # pipeline/
   src/pipeline/decoder.cpp src/pipeline/encoder.cpp src/pipeline/options.cpp
   src/pipeline/stream_parts.cpp)

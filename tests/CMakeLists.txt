@@ -33,10 +33,12 @@ set(FAMC_CODEC_TEST_SOURCES
   codec/io_natural_sort_test.cpp codec/io_obj_test.cpp codec/io_off_test.cpp
   codec/io_ply_test.cpp codec/io_pointcache_test.cpp codec/io_shared_data_test.cpp
   codec/io_write_test.cpp codec/io_wrl_test.cpp codec/keyframe_codec_test.cpp
+  codec/ld_layers_test.cpp codec/ld_predictors_test.cpp codec/lifting_test.cpp
   codec/limits_test.cpp codec/metrics_dance_test.cpp codec/metrics_diameter_test.cpp
   codec/metrics_kg_test.cpp codec/metrics_mesh_edges_test.cpp codec/metrics_sted_test.cpp
   codec/rate_control_test.cpp codec/rd_curve_test.cpp codec/regressions_test.cpp
-  codec/roundtrip_shared_test.cpp codec/segmentation_test.cpp codec/virtual_edges_test.cpp)
+  codec/residual_modes_test.cpp codec/roundtrip_shared_test.cpp codec/segmentation_test.cpp
+  codec/virtual_edges_test.cpp)
 foreach(src ${FAMC_CODEC_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})

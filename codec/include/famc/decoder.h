@@ -19,7 +19,8 @@
 
 namespace famc {
 
-inline constexpr uint16_t kFormatVersion = 1;  // the .famc format this library writes
+// The .famc format this library writes; it decodes every version from 1 to this one.
+inline constexpr uint16_t kFormatVersion = 2;
 
 // Bytes of the stream by what they code (container overhead counted under `header`).
 struct ChunkBytes {
@@ -54,9 +55,15 @@ struct StreamInfo {
   // The decoding-side improvements recorded in the header (3.3 renormalise, 3.4, 3.5); the
   // encoder-only ones (3.1, 3.2) are recorded too, for information.
   Improvements improvements;
+  int32_t ld_layers = 1;  // version 2: layers of the LD modes
+  LdWeights ld_weights = LdWeights::kUniform;
+  bool barycentre_removal = false;  // version 2: per-frame barycentres removed before skinning
   ChunkBytes chunk_bytes;
   uint64_t total_bytes = 0;
 };
+
+// Residual blocks coded by each mode (index = ResidualMode, kDct .. kLiftLd).
+using ResidualBlockCounts = std::array<int32_t, kCodedResidualModeCount>;
 
 // Per-vertex skinning weights in CSR form: vertex v uses clusters
 // cluster[offset[v] .. offset[v+1]) with weights weight[...]; the first entry is its own cluster.
@@ -73,6 +80,7 @@ struct DecodedAnimation {
   std::vector<std::array<int32_t, 2>> virtual_edges;
   VertexWeights weights;
   StreamInfo info;
+  ResidualBlockCounts residual_blocks{};  // version 2; all 0 for version 1 or qr == 0
 };
 
 struct DecoderLimits {

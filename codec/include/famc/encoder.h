@@ -27,6 +27,7 @@ struct EncodeStats {
   double bpfv_no_key = 0;  // the same without the key-frame chunk
   ChunkBytes chunk_bytes;
   int32_t clusters = 0;
+  ResidualBlockCounts residual_blocks{};  // blocks coded by each residual mode
   double seconds = 0;  // wall time of this Encode call
 };
 

@@ -45,9 +45,24 @@ enum class CrossProductScale : uint8_t {
   kGeometricMean = 1,  // divided by sqrt(|M2-M1| |M3-M1|): exact for uniform scale too
 };
 
+// How residuals are coded (DESIGN.md 4.5). Every mode uses the dead-zone quantiser of step_R.
+// Format version 1 knows kDct and kTemporal only; the others need version 2.
 enum class ResidualMode : uint8_t {
-  kDct = 0,       // DCT-II along time over blocks of frames, dead-zone quantiser
-  kTemporal = 1,  // closed-loop previous-frame (DPCM) prediction, dead-zone quantiser
+  kDct = 0,       // DCT-II along time over blocks of frames
+  kTemporal = 1,  // closed-loop previous-frame (DPCM) prediction
+  kLift = 2,      // 5/3 lifting wavelet along time (the MPEG reference's alternative to the DCT)
+  kLd = 3,        // Layered Decomposition: spatial + previous-frame prediction from decoded
+                  // coarser-layer neighbours, closed loop, context-adaptive levels
+  kDctLd = 4,     // DCT along time, LD spatial prediction of the coefficients
+  kLiftLd = 5,    // lifting along time, LD spatial prediction of the coefficients
+  kAuto = 6,      // per block of frames the mode above of least rate-distortion cost
+};
+inline constexpr int kCodedResidualModeCount = 6;  // kDct .. kLiftLd (what a block can use)
+
+// The spatial weights of the LD modes over a vertex's context.
+enum class LdWeights : uint8_t {
+  kUniform = 0,       // the context mean (MPEG reference)
+  kLeastSquares = 1,  // key-frame least-squares weights with linear precision (Bici & Akar 2010)
 };
 StatusOr<ResidualMode> ParseResidualMode(const std::string& text);
 const char* ResidualModeName(ResidualMode mode);
@@ -68,7 +83,10 @@ struct EncoderOptions {
   // Frames per independently decodable segment (0 = one segment with every frame).
   int32_t segment_frames = 0;
   ResidualMode residual_mode = ResidualMode::kDct;
-  int32_t dct_block = 32;  // frames per DCT block (kDct), 2..256
+  int32_t dct_block = 32;  // frames per block of the residual coders, 2..256
+  // Layers of the LD modes (1 = no decimation, only the base layer's traversal order), 1..16.
+  int32_t ld_layers = 8;
+  LdWeights ld_weights = LdWeights::kUniform;
 
   Improvements improvements;
   ControlPointBasis basis = ControlPointBasis::kCentroidRadius;

@@ -27,7 +27,7 @@ Improvements ImprovementsFromBits(uint8_t b) {
 }
 }  // namespace
 
-std::vector<uint8_t> SerializeHeader(const StreamHeader& h) {
+std::vector<uint8_t> SerializeHeader(const StreamHeader& h, uint16_t version) {
   ByteWriter w;
   w.PutU32(static_cast<uint32_t>(h.vertex_count));
   w.PutU32(static_cast<uint32_t>(h.frame_count));
@@ -46,10 +46,16 @@ std::vector<uint8_t> SerializeHeader(const StreamHeader& h) {
   w.PutU8(static_cast<uint8_t>(h.basis));
   w.PutU8(static_cast<uint8_t>(h.cross_product_scale));
   w.PutU8(ImprovementBits(h.improvements));
+  if (version >= 2) {
+    w.PutU8(static_cast<uint8_t>(h.ld_layers));
+    w.PutU8(static_cast<uint8_t>(h.ld_weights));
+    w.PutU8(h.barycentre_removal ? 1 : 0);
+  }
   return w.Take();
 }
 
-StatusOr<StreamHeader> ParseHeader(std::span<const uint8_t> bytes, const DecoderLimits& limits) {
+StatusOr<StreamHeader> ParseHeader(std::span<const uint8_t> bytes, uint16_t version,
+                                   const DecoderLimits& limits) {
   ByteReader r(bytes, "header");
   StreamHeader h;
   auto get_count = [&](const char* name, int64_t max, int64_t min_value, int32_t* out) -> Status {
@@ -93,7 +99,10 @@ StatusOr<StreamHeader> ParseHeader(std::span<const uint8_t> bytes, const Decoder
       h.key_position_bits > 24)
     return CorruptDataError("header: quantisation bits out of range (qt " + std::to_string(h.qt) +
                             ", qw " + std::to_string(h.qw) + ", qr " + std::to_string(h.qr) + ")");
-  if (mode > 1) return UnsupportedError("header: unknown residual mode " + std::to_string(mode));
+  const int max_mode = version >= 2 ? static_cast<int>(ResidualMode::kAuto) : 1;
+  if (mode > max_mode)
+    return UnsupportedError("header: unknown residual mode " + std::to_string(mode) +
+                            " for format version " + std::to_string(version));
   h.residual_mode = static_cast<ResidualMode>(mode);
   if (block < 2 || block > 256)
     return CorruptDataError("header: DCT block " + std::to_string(block));
@@ -106,6 +115,21 @@ StatusOr<StreamHeader> ParseHeader(std::span<const uint8_t> bytes, const Decoder
   h.cross_product_scale = static_cast<CrossProductScale>(cross);
   if (imp >= 32) return UnsupportedError("header: unknown improvement flags");
   h.improvements = ImprovementsFromBits(imp);
+  if (version >= 2) {
+    FAMC_ASSIGN_OR_RETURN(const uint8_t layers, r.GetU8());
+    FAMC_ASSIGN_OR_RETURN(const uint8_t weights, r.GetU8());
+    FAMC_ASSIGN_OR_RETURN(const uint8_t flags, r.GetU8());
+    if (layers < 1 || layers > 16)
+      return CorruptDataError("header: LD layer count " + std::to_string(layers) +
+                              " is outside [1, 16]");
+    if (weights > 1) return UnsupportedError("header: unknown LD weights " + std::to_string(weights));
+    if (flags > 1) return UnsupportedError("header: unknown flags " + std::to_string(flags));
+    h.ld_layers = layers;
+    h.ld_weights = static_cast<LdWeights>(weights);
+    h.barycentre_removal = flags & 1;
+  }
+  if (!r.at_end())
+    return CorruptDataError("header: " + std::to_string(r.remaining()) + " unexpected bytes");
   return h;
 }
 
@@ -130,6 +154,9 @@ StreamInfo MakeStreamInfo(const StreamHeader& h, const ContainerView& container,
   info.basis = h.basis;
   info.cross_product_scale = h.cross_product_scale;
   info.improvements = h.improvements;
+  info.ld_layers = h.ld_layers;
+  info.ld_weights = h.ld_weights;
+  info.barycentre_removal = h.barycentre_removal;
   info.total_bytes = total_bytes;
   ChunkBytes& b = info.chunk_bytes;
   uint64_t payload = 0;
@@ -148,6 +175,8 @@ StreamInfo MakeStreamInfo(const StreamHeader& h, const ContainerView& container,
       b.transforms += n;
     else if (c.tag == kTagResiduals)
       b.residuals += n;
+    else if (c.tag == kTagBarycentres)
+      b.transforms += n;  // global motion: counted with the transforms
     else
       payload -= n;  // unknown chunks count as container overhead
   }

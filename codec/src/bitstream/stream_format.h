@@ -1,4 +1,8 @@
-// The .famc stream header and chunk tags (DESIGN.md 4.7), format version 1.
+// The .famc stream header and chunk tags (DESIGN.md 4.7), format versions 1 and 2.
+//
+// Version 2 adds to the header the LD layer count, the LD weights and the barycentre flag, allows
+// every ResidualMode, and codes RESI payloads per block of frames (residuals/residual_segment.h)
+// with CENT, the per-frame barycentres, when the flag is set.
 //
 // Chunks, in this order: KEYF (key frame: connectivity + frame 0, Draco), PART (cluster id per
 // vertex), VEDG (virtual edges between components), WGHT (skinning weights), then per segment s
@@ -23,6 +27,7 @@ inline constexpr uint32_t kTagVirtualEdges = FourCC('V', 'E', 'D', 'G');
 inline constexpr uint32_t kTagWeights = FourCC('W', 'G', 'H', 'T');
 inline constexpr uint32_t kTagTransforms = FourCC('T', 'R', 'N', 'S');
 inline constexpr uint32_t kTagResiduals = FourCC('R', 'E', 'S', 'I');
+inline constexpr uint32_t kTagBarycentres = FourCC('C', 'E', 'N', 'T');
 
 struct StreamHeader {
   int32_t vertex_count = 0;
@@ -39,6 +44,10 @@ struct StreamHeader {
   ControlPointBasis basis = ControlPointBasis::kCentroidRadius;
   CrossProductScale cross_product_scale = CrossProductScale::kRadius;
   Improvements improvements;
+  // Version 2.
+  int32_t ld_layers = 1;
+  LdWeights ld_weights = LdWeights::kUniform;
+  bool barycentre_removal = false;
 
   int32_t segment_count() const {
     const int32_t coded = frame_count - 1;
@@ -49,9 +58,11 @@ struct StreamHeader {
   double residual_step() const;
 };
 
-std::vector<uint8_t> SerializeHeader(const StreamHeader& header);
+// `version` 1 or 2 (1 drops the version-2 fields; its residual mode must be kDct or kTemporal).
+std::vector<uint8_t> SerializeHeader(const StreamHeader& header, uint16_t version);
 // Validates every field (ranges, limits, consistency) and names the first bad one.
-StatusOr<StreamHeader> ParseHeader(std::span<const uint8_t> bytes, const DecoderLimits& limits);
+StatusOr<StreamHeader> ParseHeader(std::span<const uint8_t> bytes, uint16_t version,
+                                   const DecoderLimits& limits);
 
 // Fills the header part of a StreamInfo and the per-chunk byte counts.
 StreamInfo MakeStreamInfo(const StreamHeader& header, const ContainerView& container,

@@ -1,6 +1,7 @@
 #include "famc/decoder.h"
 
 #include <algorithm>
+#include <optional>
 
 #include "bitstream/byte_io.h"
 #include "entropy/cabac.h"
@@ -11,6 +12,7 @@
 #include "keyframe/keyframe_codec.h"
 #include "partition/partition_coder.h"
 #include "residuals/residual_coder.h"
+#include "residuals/residual_segment.h"
 #include "weights/skinning_prediction.h"
 #include "weights/skinning_weights.h"
 #include "bitstream/stream_format.h"
@@ -27,7 +29,8 @@ struct Parsed {
 StatusOr<Parsed> ParseStream(std::span<const uint8_t> bytes, const DecoderLimits& limits) {
   Parsed p;
   FAMC_ASSIGN_OR_RETURN(p.container, ParseContainer(bytes, kFormatVersion));
-  FAMC_ASSIGN_OR_RETURN(p.header, ParseHeader(p.container.header, limits));
+  FAMC_ASSIGN_OR_RETURN(p.header,
+                        ParseHeader(p.container.header, p.container.version, limits));
   // The output must stay within a fixed multiple of the input (a corrupt frame or vertex count
   // must not allocate gigabytes from a few hundred bytes).
   const int64_t positions = int64_t{p.header.frame_count} * p.header.vertex_count * 3;
@@ -115,8 +118,20 @@ StatusOr<DecodedAnimation> DecodeObservingSegments(std::span<const uint8_t> byte
 
   const TransformCodingParams tp{h.transform_step(), h.improvements.cross_product,
                                  h.cross_product_scale};
+  const bool version1 = p.container.version == 1;
   const ResidualCodingParams rp{h.residual_step(), h.residual_mode, h.dct_block,
                                 h.residual_rounding};
+  ResidualSegmentParams sp;
+  sp.step = h.residual_step();
+  sp.rounding = h.residual_rounding;
+  sp.block_frames = h.dct_block;
+  sp.mode = h.residual_mode;
+  std::optional<ResidualTools> tools;
+  if (!version1 && h.qr > 0 && ModeNeedsTools(h.residual_mode))
+    tools = BuildResidualTools(n_vertices, anim.triangles,
+                               std::span<const float>(anim.positions.data(),
+                                                      static_cast<size_t>(n_vertices) * 3),
+                               h.ld_layers, h.ld_weights);
   const int32_t segments = h.segment_count();
   std::vector<double> prediction;
   for (int32_t s = 0; s < segments; ++s) {
@@ -138,10 +153,17 @@ StatusOr<DecodedAnimation> DecodeObservingSegments(std::span<const uint8_t> byte
       ReconstructWithoutResiduals(prediction, dst);
     } else {
       FAMC_ASSIGN_OR_RETURN(const auto resi, SegmentChunk(p.container, kTagResiduals, s));
-      BinDecoder rdec(resi);
-      DecodeResiduals(rdec, n_vertices, frames, prediction, rp, dst);
-      if (rdec.failed())
-        return CorruptDataError("chunk RESI of segment " + std::to_string(s) + " is corrupt");
+      if (version1) {
+        BinDecoder rdec(resi);
+        DecodeResiduals(rdec, n_vertices, frames, prediction, rp, dst);
+        if (rdec.failed())
+          return CorruptDataError("chunk RESI of segment " + std::to_string(s) + " is corrupt");
+      } else if (Status st = DecodeResidualSegment(resi, n_vertices, frames, prediction, sp,
+                                                   tools ? &*tools : nullptr, dst,
+                                                   &out.residual_blocks);
+                 !st.ok()) {
+        return CorruptDataError("segment " + std::to_string(s) + ": " + std::string(st.message()));
+      }
     }
     if (observer) observer(out, first, frames, transforms, prediction);
     options.progress.Report(static_cast<double>(s + 1) / segments, "decode");

@@ -14,6 +14,7 @@
 #include "keyframe/keyframe_codec.h"
 #include "partition/partition_coder.h"
 #include "residuals/residual_coder.h"
+#include "residuals/residual_segment.h"
 #include "partition/segmentation.h"
 #include "weights/skinning_prediction.h"
 #include "weights/skinning_weights.h"
@@ -28,7 +29,8 @@ using KeyStageKey = std::tuple<int>;
 using SegStageKey = std::tuple<double, int32_t, bool, bool, uint64_t>;
 using TransformStageKey = std::tuple<int, int, bool, int, int32_t>;
 using WeightStageKey = std::tuple<int, bool, bool>;
-using ResidualStageKey = std::tuple<int, int, int32_t>;
+using ResidualStageKey = std::tuple<int, int, int32_t, int32_t, int>;
+using ToolsKey = std::tuple<int32_t, int>;
 
 std::vector<uint8_t> SegmentPayload(int32_t segment, std::vector<uint8_t> coded) {
   ByteWriter w;
@@ -63,7 +65,10 @@ struct Encoder::Cache {
   std::vector<uint8_t> weight_payload;
   std::vector<double> prediction;  // frames 1..F-1
 
+  std::optional<ToolsKey> tools_key;  // reset with the key frame
+  ResidualTools tools;
   std::optional<ResidualStageKey> residual_key;
+  ResidualBlockCounts residual_blocks{};
   std::vector<std::vector<uint8_t>> residual_payloads;
   std::vector<float> reconstruction;  // frames 1..F-1
 };
@@ -114,6 +119,7 @@ StatusOr<EncodeResult> Encoder::Encode(const EncoderOptions& o, const ProgressCo
     if (!(c.bbox_diagonal > 0)) c.bbox_diagonal = 1;
     c.key_key = key_key;
     c.seg_key.reset();
+    c.tools_key.reset();
     c.runs.key_frame = true;
   }
   if (cancelled()) return CancelledError("encoding cancelled");
@@ -203,13 +209,23 @@ StatusOr<EncodeResult> Encoder::Encode(const EncoderOptions& o, const ProgressCo
   if (cancelled()) return CancelledError("encoding cancelled");
 
   // 5. Residuals, segment by segment.
-  const ResidualStageKey residual_key{o.qr, static_cast<int>(o.residual_mode), o.dct_block};
+  const ResidualStageKey residual_key{o.qr, static_cast<int>(o.residual_mode), o.dct_block,
+                                      o.ld_layers, static_cast<int>(o.ld_weights)};
   if (c.residual_key != residual_key) {
     progress.Report(0.8, "residuals");
+    const ToolsKey tools_key{o.ld_layers, static_cast<int>(o.ld_weights)};
+    if (o.qr > 0 && ModeNeedsTools(o.residual_mode) && c.tools_key != tools_key) {
+      c.tools = BuildResidualTools(n_vertices, anim.triangles, key, o.ld_layers, o.ld_weights);
+      c.tools_key = tools_key;
+    }
     c.reconstruction.assign(c.prediction.size(), 0.0f);
     c.residual_payloads.clear();
-    const ResidualCodingParams rp{c.bbox_diagonal / std::ldexp(1.0, o.qr), o.residual_mode,
-                                  o.dct_block};
+    c.residual_blocks = {};
+    ResidualSegmentParams rp;
+    rp.step = c.bbox_diagonal / std::ldexp(1.0, o.qr);
+    rp.block_frames = o.dct_block;
+    rp.mode = o.residual_mode;
+    std::vector<double> target;
     for (int32_t first = 1, s = 0; first < n_frames; first += segment_frames, ++s) {
       const int32_t frames = std::min(segment_frames, n_frames - first);
       const size_t offset = static_cast<size_t>(first - 1) * n_vertices * 3;
@@ -219,9 +235,13 @@ StatusOr<EncodeResult> Encoder::Encode(const EncoderOptions& o, const ProgressCo
       if (o.qr == 0) {
         ReconstructWithoutResiduals(pred, recon);
       } else {
-        BinEncoder enc;
-        EncodeResiduals(enc, anim, first, frames, pred, rp, recon);
-        c.residual_payloads.push_back(SegmentPayload(s, enc.Finish()));
+        target.resize(count);
+        const float* original = anim.positions.data() + static_cast<size_t>(first) * n_vertices * 3;
+        for (size_t i = 0; i < count; ++i) target[i] = original[i] - pred[i];
+        c.residual_payloads.push_back(SegmentPayload(
+            s, EncodeResidualSegment(n_vertices, frames, target, pred, rp,
+                                     ModeNeedsTools(o.residual_mode) ? &c.tools : nullptr, recon,
+                                     &c.residual_blocks)));
       }
       if (cancelled()) return CancelledError("encoding cancelled");
     }
@@ -248,6 +268,8 @@ StatusOr<EncodeResult> Encoder::Encode(const EncoderOptions& o, const ProgressCo
   h.basis = o.basis;
   h.cross_product_scale = o.cross_product_scale;
   h.improvements = o.improvements;
+  h.ld_layers = o.ld_layers;
+  h.ld_weights = o.ld_weights;
   std::vector<std::pair<uint32_t, std::vector<uint8_t>>> chunks;
   chunks.emplace_back(kTagKeyFrame, c.key.bytes);
   chunks.emplace_back(kTagPartition, c.partition_payload);
@@ -258,7 +280,7 @@ StatusOr<EncodeResult> Encoder::Encode(const EncoderOptions& o, const ProgressCo
     if (o.qr > 0) chunks.emplace_back(kTagResiduals, c.residual_payloads[s]);
   }
   EncodeResult result;
-  result.bytes = WriteContainer(kFormatVersion, SerializeHeader(h), chunks);
+  result.bytes = WriteContainer(kFormatVersion, SerializeHeader(h, kFormatVersion), chunks);
   FAMC_ASSIGN_OR_RETURN(const ContainerView view, ParseContainer(result.bytes, kFormatVersion));
   const StreamInfo info = MakeStreamInfo(h, view, result.bytes.size());
 
@@ -279,6 +301,7 @@ StatusOr<EncodeResult> Encoder::Encode(const EncoderOptions& o, const ProgressCo
   st.bpfv = 8.0 * st.bytes / vf;
   st.bpfv_no_key = 8.0 * (st.bytes - st.chunk_bytes.key_frame) / vf;
   st.clusters = k_count;
+  st.residual_blocks = c.residual_blocks;
   st.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   progress.Report(1.0, "done");
   return result;

@@ -58,20 +58,22 @@ std::string ImprovementsToString(const Improvements& imp) {
   return out;
 }
 
+namespace {
+constexpr const char* kResidualModeNames[] = {"dct",    "temporal", "lift", "ld",
+                                              "dct-ld", "lift-ld",  "auto"};
+}  // namespace
+
 StatusOr<ResidualMode> ParseResidualMode(const std::string& text) {
-  if (text == "dct") return ResidualMode::kDct;
-  if (text == "temporal" || text == "dpcm") return ResidualMode::kTemporal;
-  return InvalidArgumentError("unknown residual mode '" + text + "' (expected dct or temporal)");
+  if (text == "dpcm") return ResidualMode::kTemporal;
+  for (int m = 0; m <= static_cast<int>(ResidualMode::kAuto); ++m)
+    if (text == kResidualModeNames[m]) return static_cast<ResidualMode>(m);
+  return InvalidArgumentError("unknown residual mode '" + text +
+                              "' (expected dct, temporal, lift, ld, dct-ld, lift-ld or auto)");
 }
 
 const char* ResidualModeName(ResidualMode mode) {
-  switch (mode) {
-    case ResidualMode::kDct:
-      return "dct";
-    case ResidualMode::kTemporal:
-      return "temporal";
-  }
-  return "unknown";
+  const int m = static_cast<int>(mode);
+  return m >= 0 && m <= static_cast<int>(ResidualMode::kAuto) ? kResidualModeNames[m] : "unknown";
 }
 
 EncoderOptions EncoderOptions::Original() {
@@ -95,6 +97,10 @@ Status EncoderOptions::Validate() const {
   FAMC_RETURN_IF_ERROR(range("target_clusters", target_clusters, 0, 1e9));
   FAMC_RETURN_IF_ERROR(range("segment_frames", segment_frames, 0, 1e9));
   FAMC_RETURN_IF_ERROR(range("dct_block", dct_block, 2, 256));
+  FAMC_RETURN_IF_ERROR(range("ld_layers", ld_layers, 1, 16));
+  if (static_cast<int>(residual_mode) > static_cast<int>(ResidualMode::kAuto))
+    return InvalidArgumentError("residual_mode is not a known mode");
+  if (static_cast<int>(ld_weights) > 1) return InvalidArgumentError("ld_weights is not known");
   return Status::Ok();
 }
 
