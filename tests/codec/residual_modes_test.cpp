@@ -42,6 +42,30 @@ struct Segment {
   }
 };
 
+// The segment coders give decoded residuals; the positions are prediction + decoded, as floats.
+std::vector<uint8_t> Encode(const Segment& s, const ResidualSegmentParams& p,
+                            std::vector<float>& out, ResidualBlockCounts* counts = nullptr) {
+  std::vector<double> decoded(s.target.size());
+  auto payload = EncodeResidualSegment(s.n, s.frames, s.target, s.prediction, p, &s.tools,
+                                       decoded, counts);
+  out.resize(decoded.size());
+  for (size_t i = 0; i < decoded.size(); ++i)
+    out[i] = static_cast<float>(s.prediction[i] + decoded[i]);
+  return payload;
+}
+
+Status Decode(const Segment& s, std::span<const uint8_t> payload, const ResidualSegmentParams& p,
+              const ResidualTools* tools, std::vector<float>& out,
+              ResidualBlockCounts* counts = nullptr) {
+  std::vector<double> decoded(s.target.size());
+  const Status st =
+      DecodeResidualSegment(payload, s.n, s.frames, s.prediction, p, tools, decoded, counts);
+  out.resize(decoded.size());
+  for (size_t i = 0; i < decoded.size(); ++i)
+    out[i] = static_cast<float>(s.prediction[i] + decoded[i]);
+  return st;
+}
+
 ResidualSegmentParams Params(ResidualMode mode, double step = 1e-3) {
   ResidualSegmentParams p;
   p.step = step;
@@ -55,10 +79,8 @@ TEST(ResidualModes, EveryModeRoundTripsBitExactlyWithinTheStep) {
   for (ResidualMode mode : kCoded) {
     std::vector<float> encoded(s.target.size()), decoded(s.target.size());
     ResidualBlockCounts enc_counts{}, dec_counts{};
-    const auto payload = EncodeResidualSegment(s.n, s.frames, s.target, s.prediction,
-                                               Params(mode), &s.tools, encoded, &enc_counts);
-    const Status st = DecodeResidualSegment(payload, s.n, s.frames, s.prediction, Params(mode),
-                                            &s.tools, decoded, &dec_counts);
+    const auto payload = Encode(s, Params(mode), encoded, &enc_counts);
+    const Status st = Decode(s, payload, Params(mode), &s.tools, decoded, &dec_counts);
     ASSERT_TRUE(st.ok()) << ResidualModeName(mode) << ": " << st.ToString();
     EXPECT_EQ(encoded, decoded) << ResidualModeName(mode);
     EXPECT_EQ(enc_counts, dec_counts);
@@ -77,8 +99,7 @@ TEST(ResidualModes, FinerStepsGiveSmallerErrors) {
     double previous = 1e300;
     for (double step : {4e-3, 1e-3, 2.5e-4}) {
       std::vector<float> out(s.target.size());
-      EncodeResidualSegment(s.n, s.frames, s.target, s.prediction, Params(mode, step), &s.tools,
-                            out);
+      Encode(s, Params(mode, step), out);
       double d = 0;
       for (size_t i = 0; i < out.size(); ++i)
         d += std::pow(out[i] - (s.prediction[i] + s.target[i]), 2);
@@ -91,12 +112,8 @@ TEST(ResidualModes, FinerStepsGiveSmallerErrors) {
 TEST(ResidualModes, SpatialPredictionMakesTheSmoothFieldCheaper) {
   Segment s;
   std::vector<float> out(s.target.size());
-  const size_t lift = EncodeResidualSegment(s.n, s.frames, s.target, s.prediction,
-                                            Params(ResidualMode::kLift), &s.tools, out)
-                          .size();
-  const size_t lift_ld = EncodeResidualSegment(s.n, s.frames, s.target, s.prediction,
-                                               Params(ResidualMode::kLiftLd), &s.tools, out)
-                             .size();
+  const size_t lift = Encode(s, Params(ResidualMode::kLift), out).size();
+  const size_t lift_ld = Encode(s, Params(ResidualMode::kLiftLd), out).size();
   EXPECT_LT(lift_ld, lift);
 }
 
@@ -109,8 +126,7 @@ TEST(ResidualModes, AutoPicksTheCheapestModeOfASingleBlock) {
     ResidualSegmentParams q = p;
     q.mode = mode;
     std::vector<float> out(s.target.size());
-    const auto payload =
-        EncodeResidualSegment(s.n, s.frames, s.target, s.prediction, q, &s.tools, out, counts);
+    const auto payload = Encode(s, q, out, counts);
     double d = 0;
     for (size_t i = 0; i < out.size(); ++i) {
       const double e = s.prediction[i] + s.target[i] - out[i];
@@ -132,11 +148,9 @@ TEST(ResidualModes, AutoPicksTheCheapestModeOfASingleBlock) {
 TEST(ResidualModes, RejectsAnUnknownModeByte) {
   Segment s;
   std::vector<float> out(s.target.size());
-  auto payload = EncodeResidualSegment(s.n, s.frames, s.target, s.prediction,
-                                       Params(ResidualMode::kDct), &s.tools, out);
+  auto payload = Encode(s, Params(ResidualMode::kDct), out);
   payload[0] = 9;
-  const Status st = DecodeResidualSegment(payload, s.n, s.frames, s.prediction,
-                                          Params(ResidualMode::kDct), &s.tools, out);
+  const Status st = Decode(s, payload, Params(ResidualMode::kDct), &s.tools, out);
   ASSERT_FALSE(st.ok());
   EXPECT_NE(st.message().find("unknown residual mode 9"), std::string::npos) << st.ToString();
 }
@@ -144,10 +158,8 @@ TEST(ResidualModes, RejectsAnUnknownModeByte) {
 TEST(ResidualModes, RejectsLdBlocksWithoutTheirTools) {
   Segment s;
   std::vector<float> out(s.target.size());
-  const auto payload = EncodeResidualSegment(s.n, s.frames, s.target, s.prediction,
-                                             Params(ResidualMode::kLd), &s.tools, out);
-  const Status st = DecodeResidualSegment(payload, s.n, s.frames, s.prediction,
-                                          Params(ResidualMode::kDct), nullptr, out);
+  const auto payload = Encode(s, Params(ResidualMode::kLd), out);
+  const Status st = Decode(s, payload, Params(ResidualMode::kDct), nullptr, out);
   ASSERT_FALSE(st.ok());
   EXPECT_NE(st.message().find("not allowed"), std::string::npos) << st.ToString();
 }
@@ -156,18 +168,13 @@ TEST(ResidualModes, RejectsTruncatedAndTrailingPayloads) {
   Segment s;
   std::vector<float> out(s.target.size());
   for (ResidualMode mode : kCoded) {
-    auto payload = EncodeResidualSegment(s.n, s.frames, s.target, s.prediction, Params(mode),
-                                         &s.tools, out);
+    auto payload = Encode(s, Params(mode), out);
     auto truncated = payload;
     truncated.resize(payload.size() / 2);
-    EXPECT_FALSE(DecodeResidualSegment(truncated, s.n, s.frames, s.prediction, Params(mode),
-                                       &s.tools, out)
-                     .ok())
-        << ResidualModeName(mode);
+    EXPECT_FALSE(Decode(s, truncated, Params(mode), &s.tools, out).ok()) << ResidualModeName(mode);
     auto trailing = payload;
     trailing.push_back(0);
-    const Status st = DecodeResidualSegment(trailing, s.n, s.frames, s.prediction, Params(mode),
-                                            &s.tools, out);
+    const Status st = Decode(s, trailing, Params(mode), &s.tools, out);
     ASSERT_FALSE(st.ok()) << ResidualModeName(mode);
     EXPECT_NE(st.message().find("after the last block"), std::string::npos) << st.ToString();
   }

@@ -58,6 +58,7 @@ struct StreamInfo {
   int32_t ld_layers = 1;  // version 2: layers of the LD modes
   LdWeights ld_weights = LdWeights::kUniform;
   bool barycentre_removal = false;  // version 2: per-frame barycentres removed before skinning
+  bool transform_ld = false;        // version 2: control points coded as trajectories
   ChunkBytes chunk_bytes;
   uint64_t total_bytes = 0;
 };
@@ -80,7 +81,8 @@ struct DecodedAnimation {
   std::vector<std::array<int32_t, 2>> virtual_edges;
   VertexWeights weights;
   StreamInfo info;
-  ResidualBlockCounts residual_blocks{};  // version 2; all 0 for version 1 or qr == 0
+  ResidualBlockCounts residual_blocks{};   // version 2; all 0 for version 1 or qr == 0
+  ResidualBlockCounts transform_blocks{};  // version 2 with transform_ld; else all 0
 };
 
 struct DecoderLimits {

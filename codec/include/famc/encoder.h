@@ -27,7 +27,8 @@ struct EncodeStats {
   double bpfv_no_key = 0;  // the same without the key-frame chunk
   ChunkBytes chunk_bytes;
   int32_t clusters = 0;
-  ResidualBlockCounts residual_blocks{};  // blocks coded by each residual mode
+  ResidualBlockCounts residual_blocks{};   // residual blocks coded by each mode
+  ResidualBlockCounts transform_blocks{};  // control-point blocks by mode (transform_ld)
   double seconds = 0;  // wall time of this Encode call
 };
 

@@ -49,7 +49,7 @@ std::vector<uint8_t> SerializeHeader(const StreamHeader& h, uint16_t version) {
   if (version >= 2) {
     w.PutU8(static_cast<uint8_t>(h.ld_layers));
     w.PutU8(static_cast<uint8_t>(h.ld_weights));
-    w.PutU8(h.barycentre_removal ? 1 : 0);
+    w.PutU8(static_cast<uint8_t>((h.barycentre_removal ? 1 : 0) | (h.transform_ld ? 2 : 0)));
   }
   return w.Take();
 }
@@ -123,10 +123,11 @@ StatusOr<StreamHeader> ParseHeader(std::span<const uint8_t> bytes, uint16_t vers
       return CorruptDataError("header: LD layer count " + std::to_string(layers) +
                               " is outside [1, 16]");
     if (weights > 1) return UnsupportedError("header: unknown LD weights " + std::to_string(weights));
-    if (flags > 1) return UnsupportedError("header: unknown flags " + std::to_string(flags));
+    if (flags > 3) return UnsupportedError("header: unknown flags " + std::to_string(flags));
     h.ld_layers = layers;
     h.ld_weights = static_cast<LdWeights>(weights);
     h.barycentre_removal = flags & 1;
+    h.transform_ld = flags & 2;
   }
   if (!r.at_end())
     return CorruptDataError("header: " + std::to_string(r.remaining()) + " unexpected bytes");
@@ -157,6 +158,7 @@ StreamInfo MakeStreamInfo(const StreamHeader& h, const ContainerView& container,
   info.ld_layers = h.ld_layers;
   info.ld_weights = h.ld_weights;
   info.barycentre_removal = h.barycentre_removal;
+  info.transform_ld = h.transform_ld;
   info.total_bytes = total_bytes;
   ChunkBytes& b = info.chunk_bytes;
   uint64_t payload = 0;

@@ -48,6 +48,7 @@ struct StreamHeader {
   int32_t ld_layers = 1;
   LdWeights ld_weights = LdWeights::kUniform;
   bool barycentre_removal = false;
+  bool transform_ld = false;  // TRNS payloads are trajectory_coder.h segments
 
   int32_t segment_count() const {
     const int32_t coded = frame_count - 1;

@@ -7,6 +7,7 @@
 #include "entropy/cabac.h"
 #include "partition/cluster_graph.h"
 #include "transforms/cluster_transforms.h"
+#include "transforms/trajectory_coder.h"
 #include "bitstream/container.h"
 #include "pipeline/decoder_segments.h"
 #include "keyframe/keyframe_codec.h"
@@ -116,8 +117,13 @@ StatusOr<DecodedAnimation> DecodeObservingSegments(std::span<const uint8_t> byte
   anim.positions.resize(static_cast<size_t>(h.frame_count) * n_vertices * 3);
   std::copy(key.positions.begin(), key.positions.end(), anim.positions.begin());
 
-  const TransformCodingParams tp{h.transform_step(), h.improvements.cross_product,
-                                 h.cross_product_scale};
+  TransformCodingParams tp{h.transform_step(), h.improvements.cross_product,
+                           h.cross_product_scale};
+  tp.block_frames = h.dct_block;
+  TrajectoryTools trajectory_tools;
+  if (h.transform_ld)
+    trajectory_tools =
+        BuildTrajectoryTools(h.cluster_count, out.cluster_adjacency, h.improvements.cross_product);
   const bool version1 = p.container.version == 1;
   const ResidualCodingParams rp{h.residual_step(), h.residual_mode, h.dct_block,
                                 h.residual_rounding};
@@ -133,16 +139,26 @@ StatusOr<DecodedAnimation> DecodeObservingSegments(std::span<const uint8_t> byte
                                                       static_cast<size_t>(n_vertices) * 3),
                                h.ld_layers, h.ld_weights);
   const int32_t segments = h.segment_count();
-  std::vector<double> prediction;
+  std::vector<double> prediction, decoded;
   for (int32_t s = 0; s < segments; ++s) {
     if (options.progress.cancelled()) return CancelledError("decoding cancelled");
     const int32_t first = 1 + s * h.segment_frames;
     const int32_t frames = std::min(h.segment_frames, h.frame_count - first);
     FAMC_ASSIGN_OR_RETURN(const auto trns, SegmentChunk(p.container, kTagTransforms, s));
-    BinDecoder tdec(trns);
-    const std::vector<Affine> transforms = DecodeTransformSegment(tdec, geometry, frames, tp);
-    if (tdec.failed())
-      return CorruptDataError("chunk TRNS of segment " + std::to_string(s) + " is corrupt");
+    std::vector<Affine> transforms;
+    if (h.transform_ld) {
+      auto decoded = DecodeTrajectorySegment(trns, geometry, frames, tp, trajectory_tools,
+                                             &out.transform_blocks);
+      if (!decoded.ok())
+        return CorruptDataError("chunk TRNS of segment " + std::to_string(s) + ": " +
+                                decoded.status().message());
+      transforms = std::move(decoded).value();
+    } else {
+      BinDecoder tdec(trns);
+      transforms = DecodeTransformSegment(tdec, geometry, frames, tp);
+      if (tdec.failed())
+        return CorruptDataError("chunk TRNS of segment " + std::to_string(s) + " is corrupt");
+    }
     prediction.assign(static_cast<size_t>(frames) * n_vertices * 3, 0.0);
     PredictFrames(
         std::span<const float>(anim.positions.data(), static_cast<size_t>(n_vertices) * 3),
@@ -158,11 +174,14 @@ StatusOr<DecodedAnimation> DecodeObservingSegments(std::span<const uint8_t> byte
         DecodeResiduals(rdec, n_vertices, frames, prediction, rp, dst);
         if (rdec.failed())
           return CorruptDataError("chunk RESI of segment " + std::to_string(s) + " is corrupt");
-      } else if (Status st = DecodeResidualSegment(resi, n_vertices, frames, prediction, sp,
-                                                   tools ? &*tools : nullptr, dst,
-                                                   &out.residual_blocks);
-                 !st.ok()) {
-        return CorruptDataError("segment " + std::to_string(s) + ": " + std::string(st.message()));
+      } else {
+        decoded.resize(prediction.size());
+        if (Status st = DecodeResidualSegment(resi, n_vertices, frames, prediction, sp,
+                                              tools ? &*tools : nullptr, decoded,
+                                              &out.residual_blocks);
+            !st.ok())
+          return CorruptDataError("segment " + std::to_string(s) + ": " + st.message());
+        ReconstructWithResiduals(prediction, decoded, dst);
       }
     }
     if (observer) observer(out, first, frames, transforms, prediction);

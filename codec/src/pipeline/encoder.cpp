@@ -10,6 +10,7 @@
 #include "entropy/cabac.h"
 #include "partition/cluster_graph.h"
 #include "transforms/cluster_transforms.h"
+#include "transforms/trajectory_coder.h"
 #include "bitstream/container.h"
 #include "keyframe/keyframe_codec.h"
 #include "partition/partition_coder.h"
@@ -27,7 +28,7 @@ namespace {
 // Per-stage cache keys: every option a stage reads (upstream stages are tracked by generation).
 using KeyStageKey = std::tuple<int>;
 using SegStageKey = std::tuple<double, int32_t, bool, bool, uint64_t>;
-using TransformStageKey = std::tuple<int, int, bool, int, int32_t>;
+using TransformStageKey = std::tuple<int, int, bool, int, int32_t, bool, int32_t>;
 using WeightStageKey = std::tuple<int, bool, bool>;
 using ResidualStageKey = std::tuple<int, int, int32_t, int32_t, int>;
 using ToolsKey = std::tuple<int32_t, int>;
@@ -59,6 +60,7 @@ struct Encoder::Cache {
   ClusterGeometry geometry;
   std::vector<Affine> transforms;  // decoded, frames 1..F-1: [(f-1)*K + c]
   std::vector<std::vector<uint8_t>> transform_payloads;
+  ResidualBlockCounts transform_blocks{};
 
   std::optional<WeightStageKey> weight_key;
   VertexWeights weights;
@@ -157,26 +159,43 @@ StatusOr<EncodeResult> Encoder::Encode(const EncoderOptions& o, const ProgressCo
   const int32_t segment_frames = o.segment_frames > 0
                                      ? std::min(o.segment_frames, std::max(1, coded_frames))
                                      : std::max(1, coded_frames);
-  const TransformStageKey transform_key{o.qt, static_cast<int>(o.basis),
+  const TransformStageKey transform_key{o.qt,
+                                        static_cast<int>(o.basis),
                                         o.improvements.cross_product,
-                                        static_cast<int>(o.cross_product_scale), segment_frames};
+                                        static_cast<int>(o.cross_product_scale),
+                                        segment_frames,
+                                        o.transform_ld,
+                                        o.dct_block};
   if (c.transform_key != transform_key) {
     progress.Report(0.6, "transforms");
     c.geometry = BuildClusterGeometry(key, c.segmentation.cluster_of_vertex, k_count, o.basis);
     c.transforms.assign(static_cast<size_t>(std::max(0, coded_frames)) * k_count, Affine{});
     c.transform_payloads.clear();
-    const TransformCodingParams tp{c.bbox_diagonal / std::ldexp(1.0, o.qt),
-                                   o.improvements.cross_product, o.cross_product_scale};
+    c.transform_blocks = {};
+    TransformCodingParams tp{c.bbox_diagonal / std::ldexp(1.0, o.qt),
+                             o.improvements.cross_product, o.cross_product_scale};
+    tp.block_frames = o.dct_block;
+    TrajectoryTools trajectory_tools;
+    if (o.transform_ld)
+      trajectory_tools =
+          BuildTrajectoryTools(k_count, c.adjacency, o.improvements.cross_product);
     for (int32_t first = 1, s = 0; first < n_frames; first += segment_frames, ++s) {
       const int32_t frames = std::min(segment_frames, n_frames - first);
       const std::vector<Affine> fitted =
           FitClusterTransforms(anim, key, c.geometry, first, first + frames, o.threads);
-      BinEncoder enc;
-      const std::vector<Affine> decoded =
-          EncodeTransformSegment(enc, fitted, c.geometry, frames, tp);
+      std::vector<Affine> decoded;
+      std::vector<uint8_t> payload;
+      if (o.transform_ld) {
+        payload = EncodeTrajectorySegment(fitted, c.geometry, frames, tp, trajectory_tools,
+                                          decoded, &c.transform_blocks);
+      } else {
+        BinEncoder enc;
+        decoded = EncodeTransformSegment(enc, fitted, c.geometry, frames, tp);
+        payload = enc.Finish();
+      }
       std::copy(decoded.begin(), decoded.end(),
                 c.transforms.begin() + static_cast<size_t>(first - 1) * k_count);
-      c.transform_payloads.push_back(SegmentPayload(s, enc.Finish()));
+      c.transform_payloads.push_back(SegmentPayload(s, std::move(payload)));
       if (cancelled()) return CancelledError("encoding cancelled");
     }
     c.transform_key = transform_key;
@@ -225,7 +244,7 @@ StatusOr<EncodeResult> Encoder::Encode(const EncoderOptions& o, const ProgressCo
     rp.step = c.bbox_diagonal / std::ldexp(1.0, o.qr);
     rp.block_frames = o.dct_block;
     rp.mode = o.residual_mode;
-    std::vector<double> target;
+    std::vector<double> target, decoded;
     for (int32_t first = 1, s = 0; first < n_frames; first += segment_frames, ++s) {
       const int32_t frames = std::min(segment_frames, n_frames - first);
       const size_t offset = static_cast<size_t>(first - 1) * n_vertices * 3;
@@ -238,10 +257,12 @@ StatusOr<EncodeResult> Encoder::Encode(const EncoderOptions& o, const ProgressCo
         target.resize(count);
         const float* original = anim.positions.data() + static_cast<size_t>(first) * n_vertices * 3;
         for (size_t i = 0; i < count; ++i) target[i] = original[i] - pred[i];
+        decoded.resize(count);
         c.residual_payloads.push_back(SegmentPayload(
             s, EncodeResidualSegment(n_vertices, frames, target, pred, rp,
-                                     ModeNeedsTools(o.residual_mode) ? &c.tools : nullptr, recon,
-                                     &c.residual_blocks)));
+                                     ModeNeedsTools(o.residual_mode) ? &c.tools : nullptr,
+                                     decoded, &c.residual_blocks)));
+        ReconstructWithResiduals(pred, decoded, recon);
       }
       if (cancelled()) return CancelledError("encoding cancelled");
     }
@@ -270,6 +291,7 @@ StatusOr<EncodeResult> Encoder::Encode(const EncoderOptions& o, const ProgressCo
   h.improvements = o.improvements;
   h.ld_layers = o.ld_layers;
   h.ld_weights = o.ld_weights;
+  h.transform_ld = o.transform_ld;
   std::vector<std::pair<uint32_t, std::vector<uint8_t>>> chunks;
   chunks.emplace_back(kTagKeyFrame, c.key.bytes);
   chunks.emplace_back(kTagPartition, c.partition_payload);
@@ -302,6 +324,7 @@ StatusOr<EncodeResult> Encoder::Encode(const EncoderOptions& o, const ProgressCo
   st.bpfv_no_key = 8.0 * (st.bytes - st.chunk_bytes.key_frame) / vf;
   st.clusters = k_count;
   st.residual_blocks = c.residual_blocks;
+  st.transform_blocks = c.transform_blocks;
   st.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   progress.Report(1.0, "done");
   return result;

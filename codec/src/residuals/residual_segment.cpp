@@ -1,13 +1,14 @@
 #include "residuals/residual_segment.h"
 
 #include <algorithm>
+#include <array>
 #include <numbers>
 #include <string>
 
 #include "bitstream/byte_io.h"
 #include "residuals/ld_coder.h"
-#include "residuals/ld_predictors.h"
 #include "residuals/residual_coder.h"
+#include "residuals/ld_predictors.h"
 #include "residuals/transform_coder.h"
 
 namespace famc {
@@ -104,9 +105,9 @@ std::vector<uint8_t> EncodeResidualSegment(int32_t vertex_count, int32_t frames,
                                            std::span<const double> prediction,
                                            const ResidualSegmentParams& p,
                                            const ResidualTools* tools,
-                                           std::span<float> reconstruction,
+                                           std::span<double> decoded,
                                            ResidualBlockCounts* counts) {
-  std::vector<double> decoded(target.size(), 0.0);
+  std::fill(decoded.begin(), decoded.end(), 0.0);
   ResidualBlock b = MakeBlock(vertex_count, p, tools, prediction, decoded);
   b.target = target;
   CoderStates states;
@@ -121,21 +122,32 @@ std::vector<uint8_t> EncodeResidualSegment(int32_t vertex_count, int32_t frames,
   }
   // λ: squared error per bit at high rate for a uniform quantiser of step Δ, (ln 2 / 6) Δ².
   const double lambda = std::numbers::ln2 / 6 * p.step * p.step;
+  // Auto tries every mode on every kFullTrialPeriod-th block; in between only the modes that
+  // cost at most kTrialMargin times the best at the last full trial.
+  constexpr int kFullTrialPeriod = 4;
+  constexpr double kTrialMargin = 1.05;
+  std::array<double, kCodedResidualModeCount> relative_cost;
+  relative_cost.fill(1.0);
   std::vector<double> best_decoded;
-  for (int32_t first = 0; first < frames; first += p.block_frames) {
+  for (int32_t first = 0, index = 0; first < frames; first += p.block_frames, ++index) {
     b.first = first;
     b.frames = std::min(p.block_frames, frames - first);
     const size_t begin = b.Index(first, 0, 0), end = b.Index(first + b.frames, 0, 0);
+    const bool full = index % kFullTrialPeriod == 0;
+    std::array<double, kCodedResidualModeCount> cost_of;
+    cost_of.fill(-1);
     ResidualMode best_mode = candidates.front();
     std::vector<uint8_t> best_bytes;
     CoderStates best_states;
     double best_cost = 0;
     for (ResidualMode mode : candidates) {
+      if (!full && relative_cost[static_cast<int>(mode)] > kTrialMargin) continue;
       CoderStates trial = candidates.size() == 1 ? std::move(states) : states;
       BinEncoder enc;
       EncodeBlock(enc, trial, mode, b);
       std::vector<uint8_t> bytes = enc.Finish();
       const double cost = SquaredError(b) + lambda * 8.0 * static_cast<double>(bytes.size());
+      cost_of[static_cast<int>(mode)] = cost;
       if (best_bytes.empty() || cost < best_cost) {
         best_cost = cost;
         best_mode = mode;
@@ -144,6 +156,9 @@ std::vector<uint8_t> EncodeResidualSegment(int32_t vertex_count, int32_t frames,
         best_decoded.assign(decoded.begin() + begin, decoded.begin() + end);
       }
     }
+    if (full)
+      for (int m = 0; m < kCodedResidualModeCount; ++m)
+        relative_cost[m] = cost_of[m] >= 0 && best_cost > 0 ? cost_of[m] / best_cost : 1e300;
     std::copy(best_decoded.begin(), best_decoded.end(), decoded.begin() + begin);
     states = std::move(best_states);
     out.PutU8(static_cast<uint8_t>(best_mode));
@@ -151,15 +166,14 @@ std::vector<uint8_t> EncodeResidualSegment(int32_t vertex_count, int32_t frames,
     out.PutBytes(best_bytes);
     if (counts) ++(*counts)[static_cast<int>(best_mode)];
   }
-  ReconstructWithResiduals(prediction, decoded, reconstruction);
   return out.Take();
 }
 
 Status DecodeResidualSegment(std::span<const uint8_t> payload, int32_t vertex_count,
                              int32_t frames, std::span<const double> prediction,
                              const ResidualSegmentParams& p, const ResidualTools* tools,
-                             std::span<float> reconstruction, ResidualBlockCounts* counts) {
-  std::vector<double> decoded(prediction.size(), 0.0);
+                             std::span<double> decoded, ResidualBlockCounts* counts) {
+  std::fill(decoded.begin(), decoded.end(), 0.0);
   ResidualBlock b = MakeBlock(vertex_count, p, tools, prediction, decoded);
   CoderStates states;
   ByteReader r(payload, "chunk RESI");
@@ -184,7 +198,6 @@ Status DecodeResidualSegment(std::span<const uint8_t> payload, int32_t vertex_co
   if (!r.at_end())
     return CorruptDataError("chunk RESI: " + std::to_string(r.remaining()) +
                             " bytes after the last block");
-  ReconstructWithResiduals(prediction, decoded, reconstruction);
   return Status::Ok();
 }
 

@@ -5,6 +5,9 @@
 // adaptive state of every mode carries over from block to block; every block may use the
 // previous block's decoded frames as its temporal reference, whichever mode made them.
 //
+// To save time, auto tries every mode on every fourth block only, and in between the modes within
+// 5 % of the best at the last full trial.
+//
 // Payload (after the segment index): per block, u8 mode, varint byte count, that many bytes of
 // one BinEncoder stream.
 #pragma once
@@ -42,15 +45,15 @@ struct ResidualSegmentParams {
 };
 
 
-// Encoder: target = residuals to code, prediction = skinning prediction, both frames x V x 3 of
-// the segment. Writes float(prediction + decoded) into `reconstruction`; returns the payload.
-// `tools` may be null when params.mode is kDct or kTemporal.
+// Encoder: target = residuals to code, prediction = skinning prediction (read by the LD
+// predictors only), both frames x V x 3 of the segment. Writes the decoded residuals (what the
+// decoder will have, bit for bit) into `decoded` (same size) and returns the payload. `tools`
+// may be null when params.mode is kDct or kTemporal.
 std::vector<uint8_t> EncodeResidualSegment(int32_t vertex_count, int32_t frames,
                                            std::span<const double> target,
                                            std::span<const double> prediction,
                                            const ResidualSegmentParams& params,
-                                           const ResidualTools* tools,
-                                           std::span<float> reconstruction,
+                                           const ResidualTools* tools, std::span<double> decoded,
                                            ResidualBlockCounts* counts = nullptr);
 
 // Decoder mirror; `tools` may be null, then any block needing them is an error. Errors name the
@@ -58,7 +61,6 @@ std::vector<uint8_t> EncodeResidualSegment(int32_t vertex_count, int32_t frames,
 Status DecodeResidualSegment(std::span<const uint8_t> payload, int32_t vertex_count,
                              int32_t frames, std::span<const double> prediction,
                              const ResidualSegmentParams& params, const ResidualTools* tools,
-                             std::span<float> reconstruction,
-                             ResidualBlockCounts* counts = nullptr);
+                             std::span<double> decoded, ResidualBlockCounts* counts = nullptr);
 
 }  // namespace famc

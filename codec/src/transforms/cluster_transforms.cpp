@@ -137,10 +137,9 @@ Affine AffineFromControlPoints(const ControlPoints& p, const ClusterGeometry& g,
   return a;
 }
 
-namespace {
-
-// Improvement 3.5: M4 ≈ M1 + (M2 - M1) x (M3 - M1) / s (paper eq. 3 with our basis scale).
-void CrossPrediction(const double* p, double basis_scale, CrossProductScale mode, double out[3]) {
+// Improvement 3.5: paper eq. 3 with our basis scale.
+void CrossProductPrediction(const double* p, double basis_scale, CrossProductScale mode,
+                            double out[3]) {
   const double u[3] = {p[3] - p[0], p[4] - p[1], p[5] - p[2]};
   const double v[3] = {p[6] - p[0], p[7] - p[1], p[8] - p[2]};
   double s = basis_scale;
@@ -155,6 +154,8 @@ void CrossPrediction(const double* p, double basis_scale, CrossProductScale mode
   out[2] = p[2] + (u[0] * v[1] - u[1] * v[0]) / s;
 }
 
+namespace {
+
 // Prediction of control point coordinate block `point` (0..3) of the current frame from the
 // previous decoded frame and the already decoded points of the current frame.
 void Predict(int point, const ControlPoints& prev, const ControlPoints& cur, double scale,
@@ -167,8 +168,8 @@ void Predict(int point, const ControlPoints& prev, const ControlPoints& cur, dou
     // Cross-product prediction plus the previous frame's deviation from it (non-rigid parts of
     // the motion are smooth in time).
     double xc[3], xp[3];
-    CrossPrediction(cur.data(), scale, params.cross_scale, xc);
-    CrossPrediction(prev.data(), scale, params.cross_scale, xp);
+    CrossProductPrediction(cur.data(), scale, params.cross_scale, xc);
+    CrossProductPrediction(prev.data(), scale, params.cross_scale, xp);
     for (int r = 0; r < 3; ++r) pred[r] = xc[r] + (prev[9 + r] - xp[r]);
     return;
   }

@@ -57,7 +57,16 @@ struct TransformCodingParams {
   double step = 1e-3;  // control-point quantisation step (units of the positions)
   bool cross_product = false;
   CrossProductScale cross_scale = CrossProductScale::kRadius;
+  // Format 2, trajectory coding (transforms/trajectory_coder.h) only: frames per block and the
+  // dead-zone rounding offset.
+  int32_t block_frames = 32;
+  double rounding = 0.5;
 };
+
+// Improvement 3.5: M4 ≈ M1 + (M2 - M1) x (M3 - M1) / s for the 12 coordinates `p` (M1..M4; M4 is
+// not read), s the basis scale or, for kGeometricMean, sqrt(|M2 - M1| |M3 - M1|).
+void CrossProductPrediction(const double* p, double basis_scale, CrossProductScale mode,
+                            double out[3]);
 
 // Codes the control points of frames [first, last) of one segment (prediction restarts from the
 // key frame at `first`). `fitted` is indexed like FitClusterTransforms' result. Returns the
