@@ -217,6 +217,7 @@ int main(int argc, char** argv) {
 
   famc::RdSweepOptions grid;
   grid.measure_sted = true;
+  grid.search = famc::RdSearch::kGrid;
   grid.qt_offsets = {2};
   grid.qw_values = {6};
   std::string grid_text;

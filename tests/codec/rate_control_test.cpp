@@ -22,6 +22,7 @@ void CheckRateControl(const Animation& anim, double target) {
   // The reference: a denser sweep than rate control's starting grid.
   RdSweepOptions dense;
   dense.cluster_counts = {6, 12, 24};
+  dense.search = RdSearch::kGrid;
   dense.qt_offsets = {2, 3, 4};
   dense.qw_values = {5, 6, 7};
   dense.qr_values = {5, 6, 7, 8, 9, 10, 11};

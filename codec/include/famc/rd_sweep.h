@@ -1,9 +1,14 @@
 // famc/rd_sweep.h: rate-distortion sweeps over the encoder's parameters, sharing cached stages.
 //
-// The sweep runs the staged Encoder over a grid (segmentation outermost, then qt, qw, qr, so
-// that each stage is computed once per distinct setting), measures every point against the
-// original (KG, and STED when asked), and returns all
-// points. Not thread-safe per Encoder; cancel through the ProgressContext.
+// The sweep runs the staged Encoder for every cluster count (segmentation outermost) and residual
+// level qr, measures every point against the original (KG, and STED when asked), and returns all
+// points. The default search (RdSearch::kJoint) finds qt and qw jointly with qr: for each cluster
+// count and qr it descends from the previous qr's best (qt, qw) one step at a time (qw +-1 first,
+// which reuses the cached transforms, then qt +-1) while the Lagrangian cost
+//   J = SSE + λ bits,  SSE = Σ |A - Â|² (= (KG / 100)² |A - E(A)|²),  λ = (ln 2 / 6) Δ_R²
+// (the high-rate slope of the residual quantiser of step Δ_R) decreases, within the qt and qw
+// bounds. qr = 0 (no residuals) tries a few qt at the best qw. RdSearch::kGrid is the fixed grid
+// qt = qr + offset x qw values. Not thread-safe per Encoder; cancel through the ProgressContext.
 #pragma once
 
 #include <cstdint>
@@ -16,13 +21,24 @@
 
 namespace famc {
 
+enum class RdSearch : uint8_t {
+  kJoint = 0,  // coordinate descent over (qt, qw) per cluster count and qr (see above)
+  kGrid = 1,   // qt = qr + offset for every offset x every qw value
+};
+
 struct RdSweepOptions {
   EncoderOptions base;                  // improvements, modes, seed, threads, key bits
   std::vector<int32_t> cluster_counts;  // empty: a default set derived from the vertex count
   std::vector<int> qr_values;           // empty: 5..13 (0 is always tried too)
+  RdSearch search = RdSearch::kJoint;
+  // kGrid only:
   std::vector<int> qt_offsets;  // qt = qr + offset (for qr = 0: qt = 8 + offset); empty: {2, 4}
   std::vector<int> qw_values;   // empty: {5, 7}
-  bool measure_sted = true;     // STED (s, t) of every point, not only KG
+  // kJoint only: bounds of the descent (clamped to the options' ranges) and its steps per qr.
+  int qt_min = 4, qt_max = 20;
+  int qw_min = 6, qw_max = 12;
+  int max_descent_steps = 6;
+  bool measure_sted = true;  // STED (s, t) of every point, not only KG
 };
 
 struct RdPoint {
@@ -44,6 +60,12 @@ struct RdSweepResult {
 // (s, t) when `measure_sted`.
 StatusOr<RdPoint> EvaluateRdPoint(Encoder& encoder, const EncoderOptions& options,
                                   bool measure_sted);
+
+// The Lagrangian cost of a point (see above): SSE + λ bits with λ = (ln 2 / 6) step², where
+// `energy` = |A - E(A)|² of the original (OriginalEnergy).
+double RdLagrangianCost(const RdPoint& point, double energy, double step);
+// |A - E(A)|²: the squared distance of every position to its frame's centroid, summed.
+double OriginalEnergy(const Animation& animation);
 
 // The default cluster counts for an animation with `vertex_count` vertices.
 std::vector<int32_t> DefaultClusterCounts(int32_t vertex_count);

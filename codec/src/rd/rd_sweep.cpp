@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <numbers>
 
 #include "famc/metrics.h"
 
@@ -50,53 +52,171 @@ std::vector<RdPoint> RdParetoFront(const std::vector<RdPoint>& points, bool whol
   return front;
 }
 
-StatusOr<RdSweepResult> RunRdSweep(Encoder& encoder, const RdSweepOptions& o,
-                                   const ProgressContext& progress) {
-  const Animation& original = encoder.animation();
-  std::vector<int32_t> counts =
-      o.cluster_counts.empty() ? DefaultClusterCounts(original.vertex_count) : o.cluster_counts;
+double OriginalEnergy(const Animation& a) {
+  double energy = 0;
+  for (int32_t f = 0; f < a.frame_count; ++f) {
+    double c[3] = {0, 0, 0};
+    for (int32_t v = 0; v < a.vertex_count; ++v)
+      for (int k = 0; k < 3; ++k) c[k] += a.position(f, v)[k];
+    for (double& x : c) x /= std::max(1, a.vertex_count);
+    for (int32_t v = 0; v < a.vertex_count; ++v)
+      for (int k = 0; k < 3; ++k) {
+        const double d = a.position(f, v)[k] - c[k];
+        energy += d * d;
+      }
+  }
+  return energy;
+}
+
+double RdLagrangianCost(const RdPoint& p, double energy, double step) {
+  const double sse = (p.kg / 100.0) * (p.kg / 100.0) * energy;
+  return sse + std::numbers::ln2 / 6 * step * step * 8.0 * static_cast<double>(p.bytes);
+}
+
+namespace {
+
+std::vector<int> QrValues(const RdSweepOptions& o) {
   std::vector<int> qrs = o.qr_values;
   if (qrs.empty())
     for (int q = 5; q <= 13; ++q) qrs.push_back(q);
   if (std::find(qrs.begin(), qrs.end(), 0) == qrs.end()) qrs.insert(qrs.begin(), 0);
+  return qrs;
+}
+
+// One point of the sweep, evaluated through the shared Encoder.
+struct Setting {
+  int32_t k;
+  int qt, qw, qr;
+  auto operator<=>(const Setting&) const = default;
+};
+
+class Sweeper {
+ public:
+  Sweeper(Encoder& encoder, const RdSweepOptions& o, const ProgressContext& progress,
+          size_t expected)
+      : encoder_(encoder), o_(o), progress_(progress), expected_(std::max<size_t>(1, expected)) {}
+
+  // The point of `s`, encoding it unless it was evaluated already.
+  StatusOr<RdPoint> Evaluate(const Setting& s) {
+    auto it = index_.find(s);
+    if (it != index_.end()) return result_.points[it->second];
+    if (progress_.cancelled()) return CancelledError("rate-distortion sweep cancelled");
+    progress_.Report(std::min(0.99, static_cast<double>(result_.points.size()) / expected_),
+                     "rd sweep");
+    EncoderOptions eo = o_.base;
+    eo.target_clusters = s.k;
+    eo.qt = s.qt;
+    eo.qw = s.qw;
+    eo.qr = s.qr;
+    FAMC_ASSIGN_OR_RETURN(RdPoint p, EvaluateRdPoint(encoder_, eo, o_.measure_sted));
+    index_.emplace(s, result_.points.size());
+    result_.points.push_back(p);
+    return p;
+  }
+  RdSweepResult Take() {
+    result_.front = RdParetoFront(result_.points);
+    progress_.Report(1.0, "rd sweep");
+    return std::move(result_);
+  }
+
+ private:
+  Encoder& encoder_;
+  const RdSweepOptions& o_;
+  const ProgressContext& progress_;
+  size_t expected_;
+  std::map<Setting, size_t> index_;
+  RdSweepResult result_;
+};
+
+Status RunGrid(Sweeper& sweeper, const RdSweepOptions& o, const std::vector<int32_t>& counts) {
+  const std::vector<int> qrs = QrValues(o);
   const std::vector<int> offsets = o.qt_offsets.empty() ? std::vector<int>{2, 4} : o.qt_offsets;
   const std::vector<int> qws = o.qw_values.empty() ? std::vector<int>{5, 7} : o.qw_values;
-
-  // Grid in cache-friendly order: for each cluster count and qt, qw, every qr.
-  struct Setting {
-    int32_t k;
-    int qt, qw, qr;
-  };
-  std::vector<Setting> grid;
+  // Cache-friendly order: for each cluster count and qt, qw, every qr.
   for (int32_t k : counts)
     for (int off : offsets) {
+      auto qt_of = [&](int qr) { return std::clamp(qr == 0 ? 8 + off : qr + off, 1, 24); };
       std::vector<int> qts;
-      for (int qr : qrs) qts.push_back(std::clamp(qr == 0 ? 8 + off : qr + off, 1, 24));
+      for (int qr : qrs) qts.push_back(qt_of(qr));
       std::sort(qts.begin(), qts.end());
       qts.erase(std::unique(qts.begin(), qts.end()), qts.end());
       for (int qt : qts)
         for (int qw : qws)
-          for (int qr : qrs) {
-            const int expected_qt = std::clamp(qr == 0 ? 8 + off : qr + off, 1, 24);
-            if (expected_qt == qt) grid.push_back({k, qt, qw, qr});
-          }
+          for (int qr : qrs)
+            if (qt_of(qr) == qt) FAMC_RETURN_IF_ERROR(sweeper.Evaluate({k, qt, qw, qr}).status());
     }
+  return Status::Ok();
+}
 
-  RdSweepResult result;
-  for (size_t i = 0; i < grid.size(); ++i) {
-    if (progress.cancelled()) return CancelledError("rate-distortion sweep cancelled");
-    progress.Report(static_cast<double>(i) / grid.size(), "rd sweep");
-    EncoderOptions eo = o.base;
-    eo.target_clusters = grid[i].k;
-    eo.qt = grid[i].qt;
-    eo.qw = grid[i].qw;
-    eo.qr = grid[i].qr;
-    FAMC_ASSIGN_OR_RETURN(const RdPoint p, EvaluateRdPoint(encoder, eo, o.measure_sted));
-    result.points.push_back(p);
+// Coordinate descent of RdLagrangianCost over (qt, qw) for every cluster count and qr > 0, each
+// qr starting from the previous one's best offsets; qr = 0 tries qt in {best qt - 2 .. + 2} of
+// the lowest qr at its qw.
+Status RunJoint(Sweeper& sweeper, const RdSweepOptions& o, const std::vector<int32_t>& counts,
+                double diagonal, double energy) {
+  std::vector<int> qrs = QrValues(o);
+  std::sort(qrs.begin(), qrs.end());
+  const int qt_lo = std::clamp(o.qt_min, 1, 24), qt_hi = std::clamp(o.qt_max, qt_lo, 24);
+  const int qw_lo = std::clamp(o.qw_min, 1, 20), qw_hi = std::clamp(o.qw_max, qw_lo, 20);
+  for (int32_t k : counts) {
+    int qt_offset = 2, qw = std::clamp(7, qw_lo, qw_hi);
+    Setting lowest{k, 0, 0, -1};
+    for (int qr : qrs) {
+      if (qr == 0) continue;
+      const double step = diagonal / std::ldexp(1.0, qr);
+      Setting best{k, std::clamp(qr + qt_offset, qt_lo, qt_hi), qw, qr};
+      FAMC_ASSIGN_OR_RETURN(const RdPoint first, sweeper.Evaluate(best));
+      double best_cost = RdLagrangianCost(first, energy, step);
+      for (int step_count = 0; step_count < o.max_descent_steps; ++step_count) {
+        const Setting around = best;
+        const Setting moves[4] = {{k, around.qt, around.qw - 1, qr},
+                                  {k, around.qt, around.qw + 1, qr},
+                                  {k, around.qt - 1, around.qw, qr},
+                                  {k, around.qt + 1, around.qw, qr}};
+        for (const Setting& m : moves) {
+          if (m.qt < qt_lo || m.qt > qt_hi || m.qw < qw_lo || m.qw > qw_hi) continue;
+          FAMC_ASSIGN_OR_RETURN(const RdPoint q, sweeper.Evaluate(m));
+          const double cost = RdLagrangianCost(q, energy, step);
+          if (cost < best_cost) {
+            best_cost = cost;
+            best = m;
+          }
+        }
+        if (best == around) break;
+      }
+      qt_offset = best.qt - qr;
+      qw = best.qw;
+      if (lowest.qr < 0) lowest = best;
+    }
+    if (std::find(qrs.begin(), qrs.end(), 0) != qrs.end()) {
+      const int base_qt = lowest.qr > 0 ? lowest.qt : 10, base_qw = lowest.qr > 0 ? lowest.qw : qw;
+      for (int qt = base_qt - 2; qt <= base_qt + 2; qt += 2)
+        if (qt >= qt_lo && qt <= qt_hi)
+          FAMC_RETURN_IF_ERROR(sweeper.Evaluate({k, qt, base_qw, 0}).status());
+    }
   }
-  result.front = RdParetoFront(result.points);
-  progress.Report(1.0, "rd sweep");
-  return result;
+  return Status::Ok();
+}
+
+}  // namespace
+
+StatusOr<RdSweepResult> RunRdSweep(Encoder& encoder, const RdSweepOptions& o,
+                                   const ProgressContext& progress) {
+  const Animation& original = encoder.animation();
+  const std::vector<int32_t> counts =
+      o.cluster_counts.empty() ? DefaultClusterCounts(original.vertex_count) : o.cluster_counts;
+  const size_t qr_count = QrValues(o).size();
+  if (o.search == RdSearch::kGrid) {
+    const size_t grid = counts.size() * qr_count * std::max<size_t>(1, o.qt_offsets.size()) *
+                        std::max<size_t>(1, o.qw_values.size());
+    Sweeper sweeper(encoder, o, progress, grid);
+    FAMC_RETURN_IF_ERROR(RunGrid(sweeper, o, counts));
+    return sweeper.Take();
+  }
+  Sweeper sweeper(encoder, o, progress, counts.size() * qr_count * 6);
+  double diagonal = FrameBoundingBoxDiagonal(original, 0);
+  if (!(diagonal > 0)) diagonal = 1;
+  FAMC_RETURN_IF_ERROR(RunJoint(sweeper, o, counts, diagonal, OriginalEnergy(original)));
+  return sweeper.Take();
 }
 
 }  // namespace famc

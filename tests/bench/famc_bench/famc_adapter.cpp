@@ -30,6 +30,7 @@ StatusOr<std::vector<BenchPoint>> RunFamc(const Animation& animation, bool impro
   sweep.cluster_counts = config.famc_clusters.empty() ? DefaultClusterCounts(animation.vertex_count)
                                                       : config.famc_clusters;
   sweep.qr_values = config.famc_qr;
+  sweep.search = RdSearch::kGrid;
   sweep.qt_offsets = config.famc_qt_offsets;
   sweep.qw_values = config.famc_qw;
   sweep.measure_sted = false;  // measured below on the front only

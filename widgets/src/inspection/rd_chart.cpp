@@ -41,6 +41,7 @@ RdSweepOptions SmallSweep(const EncoderOptions& base, int32_t vertex_count) {
     }
   }
   sweep.qr_values = {4, 6, 8, 10, 12};
+  sweep.search = RdSearch::kGrid;
   sweep.qt_offsets = {2};
   sweep.qw_values = {base.qw};
   sweep.measure_sted = true;
