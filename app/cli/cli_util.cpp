@@ -68,8 +68,18 @@ void EncoderFlags::Add(CLI::App* app) {
   app->add_option(
       "--improvements", improvements,
       "subset: virtual-edges,neighbour-inclusion,renormalise,one-minus-w0,cross-product");
-  app->add_option("--residual-mode", residual_mode, "dct | temporal")->capture_default_str();
-  app->add_option("--dct-block", o.dct_block, "frames per DCT block")->capture_default_str();
+  app->add_option("--residual-mode", residual_mode,
+                  "dct | temporal | lift | ld | dct-ld | lift-ld | auto (per block, least RD cost)")
+      ->capture_default_str();
+  app->add_option("--dct-block", o.dct_block, "frames per block of the residual coders")
+      ->capture_default_str();
+  app->add_option("--ld-layers", o.ld_layers, "layers of the LD decomposition (1..16)")
+      ->capture_default_str();
+  app->add_option("--ld-weights", ld_weights,
+                  "LD spatial weights: uniform (context mean) | least-squares")
+      ->capture_default_str();
+  app->add_flag("--transform-ld,!--no-transform-ld", o.transform_ld,
+                "code control-point trajectories with the residual block coders (auto per block)");
   app->add_option("--basis", basis,
                   "control points: centroid (centroid + RMS radius) | origin (paper)")
       ->capture_default_str();
@@ -86,6 +96,12 @@ Status EncoderFlags::Resolve() {
   FAMC_ASSIGN_OR_RETURN(options.improvements,
                         ParseImprovements(improvements.empty() ? mode : improvements));
   FAMC_ASSIGN_OR_RETURN(options.residual_mode, ParseResidualMode(residual_mode));
+  if (ld_weights == "uniform")
+    options.ld_weights = LdWeights::kUniform;
+  else if (ld_weights == "least-squares")
+    options.ld_weights = LdWeights::kLeastSquares;
+  else
+    return InvalidArgumentError("--ld-weights must be uniform or least-squares");
   if (basis == "centroid")
     options.basis = ControlPointBasis::kCentroidRadius;
   else if (basis == "origin")
@@ -108,8 +124,67 @@ nlohmann::json ChunkBytesJson(const ChunkBytes& b) {
           {"residuals", b.residuals}};
 }
 
+Status ApplyOptionAssignment(const std::string& key, const std::string& value, EncoderOptions& o) {
+  auto integer = [&](int64_t lo, int64_t hi) -> StatusOr<int64_t> {
+    size_t used = 0;
+    int64_t v = 0;
+    try {
+      v = std::stoll(value, &used);
+    } catch (...) {
+      used = 0;
+    }
+    if (used != value.size() || value.empty() || v < lo || v > hi)
+      return InvalidArgumentError(key + "=" + value + ": expected an integer in [" +
+                                  std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    return v;
+  };
+  auto boolean = [&]() -> StatusOr<bool> {
+    if (value == "1" || value == "true" || value == "on") return true;
+    if (value == "0" || value == "false" || value == "off") return false;
+    return InvalidArgumentError(key + "=" + value + ": expected true or false");
+  };
+  if (key == "residual-mode") {
+    FAMC_ASSIGN_OR_RETURN(o.residual_mode, ParseResidualMode(value));
+  } else if (key == "ld-weights") {
+    if (value != "uniform" && value != "least-squares")
+      return InvalidArgumentError("ld-weights=" + value + ": expected uniform or least-squares");
+    o.ld_weights = value == "uniform" ? LdWeights::kUniform : LdWeights::kLeastSquares;
+  } else if (key == "ld-layers") {
+    FAMC_ASSIGN_OR_RETURN(const int64_t v, integer(1, 16));
+    o.ld_layers = static_cast<int32_t>(v);
+  } else if (key == "transform-ld") {
+    FAMC_ASSIGN_OR_RETURN(o.transform_ld, boolean());
+  } else if (key == "qt" || key == "qw" || key == "qr") {
+    FAMC_ASSIGN_OR_RETURN(const int64_t v, integer(key == "qr" ? 0 : 1, key == "qw" ? 20 : 24));
+    (key == "qt" ? o.qt : key == "qw" ? o.qw : o.qr) = static_cast<int>(v);
+  } else if (key == "clusters") {
+    FAMC_ASSIGN_OR_RETURN(const int64_t v, integer(0, 1'000'000'000));
+    o.target_clusters = static_cast<int32_t>(v);
+  } else if (key == "dct-block") {
+    FAMC_ASSIGN_OR_RETURN(const int64_t v, integer(2, 256));
+    o.dct_block = static_cast<int32_t>(v);
+  } else if (key == "seed") {
+    FAMC_ASSIGN_OR_RETURN(const int64_t v, integer(0, INT64_MAX));
+    o.seed = static_cast<uint64_t>(v);
+  } else {
+    return InvalidArgumentError("unknown option '" + key +
+                                "' (expected residual-mode, ld-layers, ld-weights, transform-ld, "
+                                "qt, qw, qr, clusters, dct-block or seed)");
+  }
+  return Status::Ok();
+}
+
+nlohmann::json BlockCountsJson(const ResidualBlockCounts& counts) {
+  nlohmann::json j = nlohmann::json::object();
+  for (int m = 0; m < kCodedResidualModeCount; ++m)
+    if (counts[m] > 0) j[ResidualModeName(static_cast<ResidualMode>(m))] = counts[m];
+  return j;
+}
+
 nlohmann::json StatsJson(const EncodeStats& s) {
   return {{"bytes", s.bytes},
+          {"residual_blocks", BlockCountsJson(s.residual_blocks)},
+          {"transform_blocks", BlockCountsJson(s.transform_blocks)},
           {"bpfv", s.bpfv},
           {"bpfv_no_key", s.bpfv_no_key},
           {"bytes_per_chunk", ChunkBytesJson(s.chunk_bytes)},
@@ -126,6 +201,9 @@ nlohmann::json OptionsJson(const EncoderOptions& o) {
           {"clusters", o.target_clusters},
           {"segment", o.segment_frames},
           {"residual_mode", ResidualModeName(o.residual_mode)},
+          {"ld_layers", o.ld_layers},
+          {"ld_weights", o.ld_weights == LdWeights::kLeastSquares ? "least-squares" : "uniform"},
+          {"transform_ld", o.transform_ld},
           {"improvements", ImprovementsToString(o.improvements)}};
 }
 

@@ -46,6 +46,7 @@ struct EncoderFlags {
   std::string residual_mode = "dct";
   std::string basis = "centroid";
   std::string cross_scale = "geometric";
+  std::string ld_weights = "least-squares";
 
   void Add(CLI::App* app);
   Status Resolve();
@@ -56,6 +57,13 @@ bool IsFamcStream(const std::string& path);
 // `famc info` on a .famc file: header and bytes per chunk. Returns the exit code.
 int RunInfoOnStream(const std::string& path, bool json);
 
+// Sets one encoder option from `key=value` text (residual-mode, ld-layers, ld-weights,
+// transform-ld, qt, qw, qr, clusters, dct-block, seed); InvalidArgument names the
+// key or the value that is wrong.
+Status ApplyOptionAssignment(const std::string& key, const std::string& value, EncoderOptions& o);
+
+// {mode name: blocks} of the modes used.
+nlohmann::json BlockCountsJson(const ResidualBlockCounts& counts);
 nlohmann::json StatsJson(const EncodeStats& stats);
 nlohmann::json ChunkBytesJson(const ChunkBytes& bytes);
 nlohmann::json OptionsJson(const EncoderOptions& options);

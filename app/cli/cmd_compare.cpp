@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <memory>
+#include <sstream>
 #include <vector>
 
 #include "cli_util.h"
@@ -61,6 +62,26 @@ Status ApplySide(const std::string& basis, const std::string& cross_scale, Encod
   return {};
 }
 
+// A side: a comma-separated list of improvement names (or original / improved) and option
+// assignments key=value (see ApplyOptionAssignment); without improvement names the side keeps
+// all five improvements.
+Status ApplySideSpec(const std::string& spec, EncoderOptions& o) {
+  std::string improvements;
+  std::stringstream ss(spec);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    const size_t eq = item.find('=');
+    if (eq == std::string::npos) {
+      improvements += (improvements.empty() ? "" : ",") + item;
+      continue;
+    }
+    FAMC_RETURN_IF_ERROR(ApplyOptionAssignment(item.substr(0, eq), item.substr(eq + 1), o));
+  }
+  FAMC_ASSIGN_OR_RETURN(o.improvements,
+                        ParseImprovements(improvements.empty() ? "improved" : improvements));
+  return o.Validate();
+}
+
 void PrintFront(const char* name, const std::string& improvements, const std::vector<RdPoint>& f) {
   std::printf("%s: %s\n", name, improvements.c_str());
   std::printf("  %-11s %-9s %-11s %-4s %-4s %-4s %-8s\n", "bpfv_nokey", "KG", "STED", "qt", "qw",
@@ -81,12 +102,9 @@ int RunCompare(CompareArgs& args) {
   RdSweepOptions sweep[2];
   const std::string* sides[2] = {&args.a, &args.b};
   for (int i = 0; i < 2; ++i) {
-    auto improvements = ParseImprovements(*sides[i]);
-    if (!improvements.ok())
-      return Fail(InvalidArgumentError(std::string(i ? "--b: " : "--a: ") +
-                                       improvements.status().message()));
     sweep[i].base = args.flags.options;
-    sweep[i].base.improvements = *improvements;
+    if (Status s = ApplySideSpec(*sides[i], sweep[i].base); !s.ok())
+      return Fail(InvalidArgumentError(std::string(i ? "--b: " : "--a: ") + s.message()));
     if (Status s = ApplySide(i ? args.b_basis : args.a_basis,
                              i ? args.b_cross_scale : args.a_cross_scale, sweep[i].base);
         !s.ok())
@@ -125,7 +143,7 @@ int RunCompare(CompareArgs& args) {
     for (int i = 0; i < 2; ++i) {
       nlohmann::json front = nlohmann::json::array();
       for (const RdPoint& p : fronts[i]) front.push_back(RdPointJson(p));
-      out[i ? "b" : "a"] = {{"improvements", names[i]}, {"front", front}};
+      out[i ? "b" : "a"] = {{"improvements", names[i]}, {"spec", *sides[i]}, {"front", front}};
     }
     out["table2_improvement_percent"] = *table2;
     out["bd_rate_percent"] = *bd_rate;
@@ -133,8 +151,8 @@ int RunCompare(CompareArgs& args) {
     return 0;
   }
   std::printf("Pareto fronts of (bpfv without key frame, %s)\n", sted ? "STED" : "KG");
-  PrintFront("a", names[0], fronts[0]);
-  PrintFront("b", names[1], fronts[1]);
+  PrintFront("a", args.a + " (" + names[0] + ")", fronts[0]);
+  PrintFront("b", args.b + " (" + names[1] + ")", fronts[1]);
   std::printf("Table 2 measure (mean relative %s improvement of b over a): %.3f %%\n",
               sted ? "STED" : "KG", *table2);
   std::printf("Bjontegaard delta rate of b against a: %.3f %%\n", *bd_rate);
@@ -148,9 +166,11 @@ Registrar kRegistrar(
       a->sub = sub;
       sub->add_option("input", a->input, "animation input")->required();
       sub->add_option("--mesh", a->mesh, "connectivity for .pc2/.mdd input");
-      sub->add_option("--a", a->a, "reference: original | improved | a list of improvements")
+      sub->add_option("--a", a->a,
+                      "reference: original | improved | a list of improvements and option "
+                      "assignments (e.g. improved,residual-mode=dct)")
           ->capture_default_str();
-      sub->add_option("--b", a->b, "candidate: original | improved | a list of improvements")
+      sub->add_option("--b", a->b, "candidate: as --a (e.g. residual-mode=auto)")
           ->capture_default_str();
       sub->add_option("--metric", a->metric, "kg | sted: the distortion of the fronts and measures")
           ->capture_default_str();

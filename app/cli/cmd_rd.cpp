@@ -11,6 +11,7 @@ namespace {
 struct RdArgs {
   std::string input, mesh;
   bool json = false, quiet = false, all = false, no_sted = false;
+  std::string search = "joint";
   int points = 0;
   std::vector<int32_t> clusters;
   EncoderFlags flags;
@@ -26,6 +27,10 @@ int RunRd(RdArgs& a) {
   so.base = a.flags.options;
   so.cluster_counts = a.clusters;
   so.measure_sted = !a.no_sted;
+  if (a.search == "grid")
+    so.search = RdSearch::kGrid;
+  else if (a.search != "joint")
+    return Fail(InvalidArgumentError("--search must be joint or grid, not '" + a.search + "'"));
   if (a.points > 0) {
     // N residual levels spread over 4..14 bits.
     for (int i = 0; i < a.points; ++i)
@@ -64,6 +69,10 @@ Registrar kRegistrar(
                       "number of residual levels swept (default 9 + no residuals)");
       sub->add_option("--cluster-counts", a->clusters, "cluster counts swept (default 8, 24, 64)");
       sub->add_flag("--all", a->all, "print every point, not only the Pareto front");
+      sub->add_option("--search", a->search,
+                      "joint: qt and qw searched per cluster count and qr (coordinate descent on "
+                      "the rate-distortion cost); grid: qt = qr + 2, 4 and qw = 5, 7")
+          ->capture_default_str();
       sub->add_flag("--no-sted", a->no_sted, "skip STED (faster)");
       sub->add_flag("-q,--quiet", a->quiet, "no progress bar");
       a->flags.Add(sub);
