@@ -17,7 +17,8 @@ target_sources(famc_codec PRIVATE  # partition/
   src/partition/partition_coder.cpp src/partition/segmentation.cpp
   src/partition/virtual_edges.cpp)
 target_sources(famc_codec PRIVATE  # transforms/
-  src/transforms/cluster_transforms.cpp src/transforms/trajectory_coder.cpp)
+  src/transforms/barycentres.cpp src/transforms/cluster_transforms.cpp
+  src/transforms/trajectory_coder.cpp)
 target_sources(famc_codec PRIVATE  # weights/
   src/weights/skinning_prediction.cpp src/weights/skinning_weights.cpp)
 target_sources(famc_codec PRIVATE  # residuals/

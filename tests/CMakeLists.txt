@@ -37,7 +37,8 @@ set(FAMC_CODEC_TEST_SOURCES
   codec/limits_test.cpp codec/metrics_dance_test.cpp codec/metrics_diameter_test.cpp
   codec/metrics_kg_test.cpp codec/metrics_mesh_edges_test.cpp codec/metrics_sted_test.cpp
   codec/rate_control_test.cpp codec/rd_curve_test.cpp codec/regressions_test.cpp
-  codec/residual_modes_test.cpp codec/roundtrip_shared_test.cpp codec/segmentation_test.cpp
+  codec/residual_modes_test.cpp codec/residual_pipeline_test.cpp
+  codec/roundtrip_shared_test.cpp codec/segmentation_test.cpp
   codec/virtual_edges_test.cpp)
 foreach(src ${FAMC_CODEC_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)

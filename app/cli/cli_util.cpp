@@ -80,6 +80,8 @@ void EncoderFlags::Add(CLI::App* app) {
       ->capture_default_str();
   app->add_flag("--transform-ld,!--no-transform-ld", o.transform_ld,
                 "code control-point trajectories with the residual block coders (auto per block)");
+  app->add_flag("--barycentre-removal,!--no-barycentre-removal", o.barycentre_removal,
+                "fit transforms and weights around each frame's barycentre (MPEG reference)");
   app->add_option("--basis", basis,
                   "control points: centroid (centroid + RMS radius) | origin (paper)")
       ->capture_default_str();
@@ -154,6 +156,8 @@ Status ApplyOptionAssignment(const std::string& key, const std::string& value, E
     o.ld_layers = static_cast<int32_t>(v);
   } else if (key == "transform-ld") {
     FAMC_ASSIGN_OR_RETURN(o.transform_ld, boolean());
+  } else if (key == "barycentre-removal") {
+    FAMC_ASSIGN_OR_RETURN(o.barycentre_removal, boolean());
   } else if (key == "qt" || key == "qw" || key == "qr") {
     FAMC_ASSIGN_OR_RETURN(const int64_t v, integer(key == "qr" ? 0 : 1, key == "qw" ? 20 : 24));
     (key == "qt" ? o.qt : key == "qw" ? o.qw : o.qr) = static_cast<int>(v);
@@ -169,7 +173,7 @@ Status ApplyOptionAssignment(const std::string& key, const std::string& value, E
   } else {
     return InvalidArgumentError("unknown option '" + key +
                                 "' (expected residual-mode, ld-layers, ld-weights, transform-ld, "
-                                "qt, qw, qr, clusters, dct-block or seed)");
+                                "barycentre-removal, qt, qw, qr, clusters, dct-block or seed)");
   }
   return Status::Ok();
 }
@@ -204,6 +208,7 @@ nlohmann::json OptionsJson(const EncoderOptions& o) {
           {"ld_layers", o.ld_layers},
           {"ld_weights", o.ld_weights == LdWeights::kLeastSquares ? "least-squares" : "uniform"},
           {"transform_ld", o.transform_ld},
+          {"barycentre_removal", o.barycentre_removal},
           {"improvements", ImprovementsToString(o.improvements)}};
 }
 

@@ -1,4 +1,5 @@
-// Corruption sweep on a golden stream (WavySheet(6, 6, false) encoded by the real encoder):
+// Corruption sweep on golden streams (WavySheet(6, 6, false) encoded by the real encoder, with
+// the default options and with every format-2 tool):
 // every truncation length, seeded random bit flips and byte overwrites. Each decode must return
 // the right frames or a clear error, within a per-case time bound and allocating at most a fixed
 // multiple of the input size. A second pass recomputes the container CRCs after corrupting, so
@@ -97,18 +98,39 @@ struct Golden {
   DecodedAnimation decoded;
 };
 
-const Golden& GoldenStream() {
-  static const Golden* golden = [] {
-    EncoderOptions options;
-    options.threads = 1;
-    auto encoded = EncodeAnimation(testing::WavySheet(6, 6, false), options);
-    if (!encoded.ok()) std::abort();
-    auto decoded = Decode(encoded->bytes);
-    if (!decoded.ok()) std::abort();
-    return new Golden{std::move(encoded->bytes), std::move(decoded).value()};
-  }();
-  return *golden;
+// The streams swept: the default options, and every format-2 tool at once (auto residual modes
+// over short blocks so that several modes occur, trajectory-coded transforms, barycentres).
+enum class GoldenKind { kDefault, kAllTools };
+
+Golden MakeGolden(GoldenKind kind) {
+  EncoderOptions options;
+  options.threads = 1;
+  if (kind == GoldenKind::kAllTools) {
+    options.residual_mode = ResidualMode::kAuto;
+    options.transform_ld = true;
+    options.barycentre_removal = true;
+    options.dct_block = 2;
+  }
+  auto encoded = EncodeAnimation(testing::WavySheet(6, 6, false), options);
+  if (!encoded.ok()) std::abort();
+  auto decoded = Decode(encoded->bytes);
+  if (!decoded.ok()) std::abort();
+  return Golden{std::move(encoded->bytes), std::move(decoded).value()};
 }
+
+GoldenKind g_kind = GoldenKind::kDefault;  // the stream of the running test
+
+const Golden& GoldenStream(GoldenKind kind) {
+  static const Golden* golden[2] = {new Golden(MakeGolden(GoldenKind::kDefault)),
+                                    new Golden(MakeGolden(GoldenKind::kAllTools))};
+  return *golden[static_cast<int>(kind)];
+}
+const Golden& GoldenStream() { return GoldenStream(g_kind); }
+
+class CorruptionSweepTest : public ::testing::TestWithParam<GoldenKind> {
+ protected:
+  void SetUp() override { g_kind = GetParam(); }
+};
 
 // Recomputes the header CRC and each chunk's CRC (layout in container.h) as far as the lengths
 // are consistent, so that a corrupted payload is decoded rather than refused by its CRC.
@@ -191,7 +213,7 @@ double Since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-TEST(CorruptionSweepTest, GoldenStreamDecodesWithinTheAllocationBound) {
+TEST_P(CorruptionSweepTest, GoldenStreamDecodesWithinTheAllocationBound) {
   if (FAMC_UNDER_ASAN) GTEST_SKIP() << "allocations are not counted under AddressSanitizer";
   const Golden& golden = GoldenStream();
   SweepTotals totals;
@@ -202,7 +224,7 @@ TEST(CorruptionSweepTest, GoldenStreamDecodesWithinTheAllocationBound) {
             kAllocationAllowance + kAllocationPerInputByte * int64_t(golden.bytes.size()));
 }
 
-TEST(CorruptionSweepTest, EveryTruncationIsAClearError) {
+TEST_P(CorruptionSweepTest, EveryTruncationIsAClearError) {
   const Bytes& golden = GoldenStream().bytes;
   const auto start = std::chrono::steady_clock::now();
   SweepTotals totals;
@@ -216,7 +238,7 @@ TEST(CorruptionSweepTest, EveryTruncationIsAClearError) {
   Report("truncations", totals, Since(start));
 }
 
-TEST(CorruptionSweepTest, SeededBitFlipsGiveTheRightFramesOrAClearError) {
+TEST_P(CorruptionSweepTest, SeededBitFlipsGiveTheRightFramesOrAClearError) {
   const Bytes& golden = GoldenStream().bytes;
   std::mt19937_64 rng(6001);
   const auto start = std::chrono::steady_clock::now();
@@ -243,7 +265,7 @@ void Overwrite(Bytes& b, std::mt19937_64& rng) {
   for (size_t k = 0; k < count; ++k) b[at + k] = boundary ? fill : static_cast<uint8_t>(rng());
 }
 
-TEST(CorruptionSweepTest, SeededByteOverwritesGiveTheRightFramesOrAClearError) {
+TEST_P(CorruptionSweepTest, SeededByteOverwritesGiveTheRightFramesOrAClearError) {
   const Bytes& golden = GoldenStream().bytes;
   std::mt19937_64 rng(6002);
   const auto start = std::chrono::steady_clock::now();
@@ -258,7 +280,7 @@ TEST(CorruptionSweepTest, SeededByteOverwritesGiveTheRightFramesOrAClearError) {
   Report("byte overwrites", totals, Since(start));
 }
 
-TEST(CorruptionSweepTest, BitFlipsBehindRepairedCrcsNeverCrashOrBlowUp) {
+TEST_P(CorruptionSweepTest, BitFlipsBehindRepairedCrcsNeverCrashOrBlowUp) {
   const Bytes& golden = GoldenStream().bytes;
   std::mt19937_64 rng(6003);
   const auto start = std::chrono::steady_clock::now();
@@ -276,7 +298,7 @@ TEST(CorruptionSweepTest, BitFlipsBehindRepairedCrcsNeverCrashOrBlowUp) {
   Report("bit flips, CRCs repaired", totals, Since(start));
 }
 
-TEST(CorruptionSweepTest, ByteOverwritesBehindRepairedCrcsNeverCrashOrBlowUp) {
+TEST_P(CorruptionSweepTest, ByteOverwritesBehindRepairedCrcsNeverCrashOrBlowUp) {
   const Bytes& golden = GoldenStream().bytes;
   std::mt19937_64 rng(6004);
   const auto start = std::chrono::steady_clock::now();
@@ -292,11 +314,17 @@ TEST(CorruptionSweepTest, ByteOverwritesBehindRepairedCrcsNeverCrashOrBlowUp) {
   Report("byte overwrites, CRCs repaired", totals, Since(start));
 }
 
-TEST(CorruptionSweepTest, RepairedCrcsLeaveTheGoldenStreamUnchanged) {
+TEST_P(CorruptionSweepTest, RepairedCrcsLeaveTheGoldenStreamUnchanged) {
   Bytes b = GoldenStream().bytes;
   RepairContainerCrcs(b);
   EXPECT_EQ(b, GoldenStream().bytes);
 }
+
+INSTANTIATE_TEST_SUITE_P(Streams, CorruptionSweepTest,
+                         ::testing::Values(GoldenKind::kDefault, GoldenKind::kAllTools),
+                         [](const auto& info) {
+                           return info.param == GoldenKind::kDefault ? "Default" : "AllTools";
+                         });
 
 }  // namespace
 }  // namespace famc

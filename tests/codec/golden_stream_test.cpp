@@ -1,11 +1,13 @@
-// Golden .famc files of format version 1 (tests/fixtures/golden/v1): each must keep decoding to
-// exactly the committed frames. Regenerate (only on a deliberate format change, with a new
-// version folder) with FAMC_UPDATE_GOLDEN=1.
+// Golden .famc files of every released format version (tests/fixtures/golden/vN): each must keep
+// decoding to exactly the committed frames. Regenerate the CURRENT version's files (only on a
+// deliberate format change, with a new version folder) with FAMC_UPDATE_GOLDEN=1; older
+// versions' files are never rewritten (this library no longer writes them).
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <functional>
 
 #include "famc/decoder.h"
 #include "famc/encoder.h"
@@ -21,8 +23,10 @@ namespace fs = std::filesystem;
 
 struct GoldenCase {
   const char* name;
+  int version;
   bool improved;
   bool from_sample;
+  std::function<void(EncoderOptions&)> tools = [](EncoderOptions&) {};
 };
 
 Animation GoldenInput(const GoldenCase& g) {
@@ -39,6 +43,7 @@ EncoderOptions GoldenOptions(const GoldenCase& g) {
   o.qw = 6;
   o.qr = 7;
   o.key_position_bits = 12;
+  g.tools(o);
   return o;
 }
 
@@ -46,10 +51,11 @@ class GoldenStream : public ::testing::TestWithParam<GoldenCase> {};
 
 TEST_P(GoldenStream, DecodesToTheCommittedFrames) {
   const GoldenCase& g = GetParam();
-  const fs::path dir = testing::FixturesDir() / "golden" / "v1";
+  const fs::path dir = testing::FixturesDir() / "golden" / ("v" + std::to_string(g.version));
   const fs::path stream = dir / (std::string(g.name) + ".famc");
   const fs::path frames = dir / (std::string(g.name) + ".pc2");
-  if (std::getenv("FAMC_UPDATE_GOLDEN")) {
+  if (std::getenv("FAMC_UPDATE_GOLDEN") && g.version == kFormatVersion) {
+    fs::create_directories(dir);
     auto enc = EncodeAnimation(GoldenInput(g), GoldenOptions(g));
     ASSERT_TRUE(enc.ok()) << enc.status().ToString();
     ASSERT_TRUE(WriteFileAtomically(stream, enc->bytes).ok());
@@ -59,7 +65,7 @@ TEST_P(GoldenStream, DecodesToTheCommittedFrames) {
   ASSERT_TRUE(bytes.ok()) << bytes.status().ToString();
   auto info = ProbeStream(*bytes);
   ASSERT_TRUE(info.ok()) << info.status().ToString();
-  EXPECT_EQ(info->version, 1);
+  EXPECT_EQ(info->version, g.version);
   auto dec = Decode(*bytes);
   ASSERT_TRUE(dec.ok()) << dec.status().ToString();
   // The reference frames are a PC2 cache; compare the raw floats bit for bit.
@@ -71,10 +77,31 @@ TEST_P(GoldenStream, DecodesToTheCommittedFrames) {
   EXPECT_EQ(0, std::memcmp(ref->data() + kPc2Header, pos.data(), pos.size() * sizeof(float)));
 }
 
+void AllTools(EncoderOptions& o) {
+  o.residual_mode = ResidualMode::kAuto;
+  o.transform_ld = true;
+  o.barycentre_removal = true;
+  o.dct_block = 4;
+}
+void LdOnly(EncoderOptions& o) {
+  o.residual_mode = ResidualMode::kLd;
+  o.ld_weights = LdWeights::kUniform;
+  o.barycentre_removal = true;
+}
+void LiftLd(EncoderOptions& o) { o.residual_mode = ResidualMode::kLiftLd; }
+
 INSTANTIATE_TEST_SUITE_P(V1, GoldenStream,
-                         ::testing::Values(GoldenCase{"sheet_improved", true, false},
-                                           GoldenCase{"sheet_original", false, false},
-                                           GoldenCase{"sample6_improved", true, true}),
+                         ::testing::Values(GoldenCase{"sheet_improved", 1, true, false},
+                                           GoldenCase{"sheet_original", 1, false, false},
+                                           GoldenCase{"sample6_improved", 1, true, true}),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+INSTANTIATE_TEST_SUITE_P(V2, GoldenStream,
+                         ::testing::Values(GoldenCase{"sheet_improved_all_tools", 2, true, false,
+                                                      AllTools},
+                                           GoldenCase{"sheet_original_ld", 2, false, false,
+                                                      LdOnly},
+                                           GoldenCase{"sample6_lift_ld", 2, true, true, LiftLd}),
                          [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace

@@ -2,7 +2,9 @@
 # Regenerates the .famc seeds of tests/fuzz/corpus/{decode,probe} with the real encoder:
 #   bash tests/fuzz/make_famc_seeds.sh path/to/famc
 # Inputs: tests/support/synthetic.h WavySheet(6, 6, false) and WavySheet(4, 3, true), written as
-# OBJ + PC2 by the Python below (same formula).
+# OBJ + PC2 by the Python below (same formula). The encoder writes the current format version
+# (2): the seeds are named *_v2.famc; the format-1 seeds (sheet_*.famc without suffix) were made by
+# the version-1 encoder and are kept as they are.
 set -euo pipefail
 famc=${1:?usage: make_famc_seeds.sh FAMC_EXECUTABLE}
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
@@ -50,8 +52,12 @@ write("sheet", 6, 6, False)
 write("cube", 4, 3, True)
 PY
 enc() { "$famc" encode -q --threads 1 "$@"; }
-enc "$tmp/sheet.pc2" -o "$tmp/sheet_dct.famc"
-enc "$tmp/sheet.pc2" -o "$tmp/sheet_temporal_segments.famc" --residual-mode temporal --segment 3
-enc "$tmp/sheet.pc2" -o "$tmp/sheet_original_no_residuals.famc" --mode original --qr 0
-enc "$tmp/cube.pc2" -o "$tmp/sheet_cube.famc"
+enc "$tmp/sheet.pc2" -o "$tmp/sheet_dct_v2.famc"
+enc "$tmp/sheet.pc2" -o "$tmp/sheet_temporal_segments_v2.famc" --residual-mode temporal --segment 3
+enc "$tmp/sheet.pc2" -o "$tmp/sheet_original_no_residuals_v2.famc" --mode original --qr 0
+enc "$tmp/cube.pc2" -o "$tmp/sheet_cube_v2.famc"
+enc "$tmp/sheet.pc2" -o "$tmp/sheet_all_tools_v2.famc" --residual-mode auto --dct-block 2 \
+    --transform-ld --barycentre-removal
+enc "$tmp/cube.pc2" -o "$tmp/sheet_cube_ld_v2.famc" --residual-mode ld --mode original \
+    --barycentre-removal
 for dir in decode probe; do cp "$tmp"/*.famc "$here/corpus/$dir/"; done

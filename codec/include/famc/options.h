@@ -91,6 +91,9 @@ struct EncoderOptions {
   // Control-point trajectories coded by the residual block coders (DCT/lifting along time, LD
   // prediction across neighbouring clusters, auto per block) instead of frame-to-frame DPCM.
   bool transform_ld = false;
+  // Transforms and weights fitted around each frame's barycentre (coded, chunk CENT) instead of
+  // the origin, as the MPEG reference does.
+  bool barycentre_removal = false;
 
   Improvements improvements;
   ControlPointBasis basis = ControlPointBasis::kCentroidRadius;

@@ -6,6 +6,7 @@
 #include "bitstream/byte_io.h"
 #include "entropy/cabac.h"
 #include "partition/cluster_graph.h"
+#include "transforms/barycentres.h"
 #include "transforms/cluster_transforms.h"
 #include "transforms/trajectory_coder.h"
 #include "bitstream/container.h"
@@ -97,8 +98,21 @@ StatusOr<DecodedAnimation> DecodeObservingSegments(std::span<const uint8_t> byte
   FAMC_ASSIGN_OR_RETURN(out.virtual_edges, DecodeVirtualEdges(edge_bytes, n_vertices));
   out.cluster_adjacency =
       ClusterAdjacency(out.partition, h.cluster_count, key.triangles, out.virtual_edges);
+  // Barycentre removal: the transforms and weights work on the key frame centred on ĝ_0.
+  std::vector<double> barycentres;
+  std::vector<float> centred_key;
+  if (h.barycentre_removal) {
+    FAMC_ASSIGN_OR_RETURN(const auto cent_bytes, RequireChunk(p.container, kTagBarycentres));
+    const std::vector<double> g0 = FrameBarycentres(key.positions, n_vertices, 1);
+    if (!DecodeBarycentres(cent_bytes, g0.data(), h.frame_count, h.transform_step() / 4,
+                           barycentres))
+      return CorruptDataError("chunk CENT: entropy-coded barycentres are corrupt");
+    centred_key = CentredPositions(key.positions, n_vertices, 1, barycentres);
+  }
+  const std::span<const float> fit_key =
+      h.barycentre_removal ? std::span<const float>(centred_key) : key.positions;
   const ClusterGeometry geometry =
-      BuildClusterGeometry(key.positions, out.partition, h.cluster_count, h.basis);
+      BuildClusterGeometry(fit_key, out.partition, h.cluster_count, h.basis);
 
   FAMC_ASSIGN_OR_RETURN(const auto weight_bytes, RequireChunk(p.container, kTagWeights));
   {
@@ -160,9 +174,9 @@ StatusOr<DecodedAnimation> DecodeObservingSegments(std::span<const uint8_t> byte
         return CorruptDataError("chunk TRNS of segment " + std::to_string(s) + " is corrupt");
     }
     prediction.assign(static_cast<size_t>(frames) * n_vertices * 3, 0.0);
-    PredictFrames(
-        std::span<const float>(anim.positions.data(), static_cast<size_t>(n_vertices) * 3),
-        out.weights, transforms, h.cluster_count, frames, prediction, 0);
+    PredictFrames(fit_key, out.weights, transforms, h.cluster_count, frames, prediction, 0);
+    if (h.barycentre_removal)
+      AddBarycentres(prediction, n_vertices, first, frames, barycentres);
     std::span<float> dst(anim.positions.data() + static_cast<size_t>(first) * n_vertices * 3,
                          prediction.size());
     if (h.qr == 0) {

@@ -9,6 +9,7 @@
 #include "bitstream/byte_io.h"
 #include "entropy/cabac.h"
 #include "partition/cluster_graph.h"
+#include "transforms/barycentres.h"
 #include "transforms/cluster_transforms.h"
 #include "transforms/trajectory_coder.h"
 #include "bitstream/container.h"
@@ -28,7 +29,7 @@ namespace {
 // Per-stage cache keys: every option a stage reads (upstream stages are tracked by generation).
 using KeyStageKey = std::tuple<int>;
 using SegStageKey = std::tuple<double, int32_t, bool, bool, uint64_t>;
-using TransformStageKey = std::tuple<int, int, bool, int, int32_t, bool, int32_t>;
+using TransformStageKey = std::tuple<int, int, bool, int, int32_t, bool, int32_t, bool>;
 using WeightStageKey = std::tuple<int, bool, bool>;
 using ResidualStageKey = std::tuple<int, int, int32_t, int32_t, int>;
 using ToolsKey = std::tuple<int32_t, int>;
@@ -61,6 +62,11 @@ struct Encoder::Cache {
   std::vector<Affine> transforms;  // decoded, frames 1..F-1: [(f-1)*K + c]
   std::vector<std::vector<uint8_t>> transform_payloads;
   ResidualBlockCounts transform_blocks{};
+  // Barycentre removal: decoded barycentres (F x 3), their chunk, and the frames centred on them
+  // (frame 0 = the decoded key frame centred), which the transforms and weights are fitted to.
+  std::vector<double> barycentres;
+  std::vector<uint8_t> barycentre_payload;
+  Animation centred;
 
   std::optional<WeightStageKey> weight_key;
   VertexWeights weights;
@@ -165,10 +171,31 @@ StatusOr<EncodeResult> Encoder::Encode(const EncoderOptions& o, const ProgressCo
                                         static_cast<int>(o.cross_product_scale),
                                         segment_frames,
                                         o.transform_ld,
-                                        o.dct_block};
+                                        o.dct_block,
+                                        o.barycentre_removal};
   if (c.transform_key != transform_key) {
     progress.Report(0.6, "transforms");
-    c.geometry = BuildClusterGeometry(key, c.segmentation.cluster_of_vertex, k_count, o.basis);
+    c.barycentres.clear();
+    c.barycentre_payload.clear();
+    c.centred = Animation{};
+    if (o.barycentre_removal) {
+      std::vector<double> g = FrameBarycentres(anim.positions, n_vertices, n_frames);
+      const std::vector<double> g0 = FrameBarycentres(key, n_vertices, 1);
+      std::copy(g0.begin(), g0.end(), g.begin());
+      c.barycentre_payload = EncodeBarycentres(g, c.bbox_diagonal / std::ldexp(1.0, o.qt) / 4,
+                                               c.barycentres);
+      std::vector<float> with_key(anim.positions);
+      std::copy(key.begin(), key.end(), with_key.begin());
+      c.centred.vertex_count = n_vertices;
+      c.centred.frame_count = n_frames;
+      c.centred.positions = CentredPositions(with_key, n_vertices, n_frames, c.barycentres);
+    }
+  }
+  const Animation& fit_animation = o.barycentre_removal ? c.centred : anim;
+  const std::span<const float> fit_key =
+      o.barycentre_removal ? c.centred.frame(0) : std::span<const float>(key);
+  if (c.transform_key != transform_key) {
+    c.geometry = BuildClusterGeometry(fit_key, c.segmentation.cluster_of_vertex, k_count, o.basis);
     c.transforms.assign(static_cast<size_t>(std::max(0, coded_frames)) * k_count, Affine{});
     c.transform_payloads.clear();
     c.transform_blocks = {};
@@ -182,7 +209,8 @@ StatusOr<EncodeResult> Encoder::Encode(const EncoderOptions& o, const ProgressCo
     for (int32_t first = 1, s = 0; first < n_frames; first += segment_frames, ++s) {
       const int32_t frames = std::min(segment_frames, n_frames - first);
       const std::vector<Affine> fitted =
-          FitClusterTransforms(anim, key, c.geometry, first, first + frames, o.threads);
+          FitClusterTransforms(fit_animation, fit_key, c.geometry, first, first + frames,
+                               o.threads);
       std::vector<Affine> decoded;
       std::vector<uint8_t> payload;
       if (o.transform_ld) {
@@ -215,12 +243,14 @@ StatusOr<EncodeResult> Encoder::Encode(const EncoderOptions& o, const ProgressCo
                                 o.improvements.one_minus_w0,
                                 std::numbers::ln2 / 6 * step_t * step_t};
     BinEncoder enc;
-    c.weights = EncodeWeights(enc, anim, key, c.segmentation.cluster_of_vertex, c.adjacency,
-                              c.transforms, wp, o.threads);
+    c.weights = EncodeWeights(enc, fit_animation, fit_key, c.segmentation.cluster_of_vertex,
+                              c.adjacency, c.transforms, wp, o.threads);
     c.weight_payload = enc.Finish();
     c.prediction.assign(static_cast<size_t>(std::max(0, coded_frames)) * n_vertices * 3, 0.0);
-    PredictFrames(key, c.weights, c.transforms, k_count, std::max(0, coded_frames), c.prediction,
-                  o.threads);
+    PredictFrames(fit_key, c.weights, c.transforms, k_count, std::max(0, coded_frames),
+                  c.prediction, o.threads);
+    if (o.barycentre_removal)
+      AddBarycentres(c.prediction, n_vertices, 1, std::max(0, coded_frames), c.barycentres);
     c.weight_key = weight_key;
     c.residual_key.reset();
     c.runs.weights = true;
@@ -292,10 +322,12 @@ StatusOr<EncodeResult> Encoder::Encode(const EncoderOptions& o, const ProgressCo
   h.ld_layers = o.ld_layers;
   h.ld_weights = o.ld_weights;
   h.transform_ld = o.transform_ld;
+  h.barycentre_removal = o.barycentre_removal;
   std::vector<std::pair<uint32_t, std::vector<uint8_t>>> chunks;
   chunks.emplace_back(kTagKeyFrame, c.key.bytes);
   chunks.emplace_back(kTagPartition, c.partition_payload);
   chunks.emplace_back(kTagVirtualEdges, c.edges_payload);
+  if (o.barycentre_removal) chunks.emplace_back(kTagBarycentres, c.barycentre_payload);
   chunks.emplace_back(kTagWeights, c.weight_payload);
   for (size_t s = 0; s < c.transform_payloads.size(); ++s) {
     chunks.emplace_back(kTagTransforms, c.transform_payloads[s]);
