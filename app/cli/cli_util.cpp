@@ -82,6 +82,8 @@ void EncoderFlags::Add(CLI::App* app) {
                 "code control-point trajectories with the residual block coders (auto per block)");
   app->add_flag("--barycentre-removal,!--no-barycentre-removal", o.barycentre_removal,
                 "fit transforms and weights around each frame's barycentre (MPEG reference)");
+  app->add_flag("--neighbour-contexts,!--no-neighbour-contexts", o.neighbour_contexts,
+                "residual context models from the decoded LD neighbours' levels and the layer");
   app->add_option("--basis", basis,
                   "control points: centroid (centroid + RMS radius) | origin (paper)")
       ->capture_default_str();
@@ -158,6 +160,8 @@ Status ApplyOptionAssignment(const std::string& key, const std::string& value, E
     FAMC_ASSIGN_OR_RETURN(o.transform_ld, boolean());
   } else if (key == "barycentre-removal") {
     FAMC_ASSIGN_OR_RETURN(o.barycentre_removal, boolean());
+  } else if (key == "neighbour-contexts") {
+    FAMC_ASSIGN_OR_RETURN(o.neighbour_contexts, boolean());
   } else if (key == "qt" || key == "qw" || key == "qr") {
     FAMC_ASSIGN_OR_RETURN(const int64_t v, integer(key == "qr" ? 0 : 1, key == "qw" ? 20 : 24));
     (key == "qt" ? o.qt : key == "qw" ? o.qw : o.qr) = static_cast<int>(v);
@@ -173,7 +177,8 @@ Status ApplyOptionAssignment(const std::string& key, const std::string& value, E
   } else {
     return InvalidArgumentError("unknown option '" + key +
                                 "' (expected residual-mode, ld-layers, ld-weights, transform-ld, "
-                                "barycentre-removal, qt, qw, qr, clusters, dct-block or seed)");
+                                "barycentre-removal, neighbour-contexts, qt, qw, qr, clusters, "
+                                "dct-block or seed)");
   }
   return Status::Ok();
 }
@@ -209,6 +214,7 @@ nlohmann::json OptionsJson(const EncoderOptions& o) {
           {"ld_weights", o.ld_weights == LdWeights::kLeastSquares ? "least-squares" : "uniform"},
           {"transform_ld", o.transform_ld},
           {"barycentre_removal", o.barycentre_removal},
+          {"neighbour_contexts", o.neighbour_contexts},
           {"improvements", ImprovementsToString(o.improvements)}};
 }
 

@@ -58,8 +58,8 @@ bool IsFamcStream(const std::string& path);
 int RunInfoOnStream(const std::string& path, bool json);
 
 // Sets one encoder option from `key=value` text (residual-mode, ld-layers, ld-weights,
-// transform-ld, barycentre-removal, qt, qw, qr, clusters, dct-block, seed); InvalidArgument names the
-// key or the value that is wrong.
+// transform-ld, barycentre-removal, neighbour-contexts, qt, qw, qr, clusters, dct-block, seed);
+// InvalidArgument names the key or the value that is wrong.
 Status ApplyOptionAssignment(const std::string& key, const std::string& value, EncoderOptions& o);
 
 // {mode name: blocks} of the modes used.

@@ -59,6 +59,7 @@ struct StreamInfo {
   LdWeights ld_weights = LdWeights::kUniform;
   bool barycentre_removal = false;  // version 2: per-frame barycentres removed before skinning
   bool transform_ld = false;        // version 2: control points coded as trajectories
+  bool neighbour_contexts = true;   // version 2: residual contexts from decoded neighbours
   ChunkBytes chunk_bytes;
   uint64_t total_bytes = 0;
 };

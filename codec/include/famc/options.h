@@ -94,6 +94,9 @@ struct EncoderOptions {
   // Transforms and weights fitted around each frame's barycentre (coded, chunk CENT) instead of
   // the origin, as the MPEG reference does.
   bool barycentre_removal = false;
+  // Context models of the format-2 residual coders that use the levels of the decoded LD
+  // neighbours and the layer (off: coefficient band and previous frame only).
+  bool neighbour_contexts = true;
 
   Improvements improvements;
   ControlPointBasis basis = ControlPointBasis::kCentroidRadius;

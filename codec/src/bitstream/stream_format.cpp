@@ -49,7 +49,8 @@ std::vector<uint8_t> SerializeHeader(const StreamHeader& h, uint16_t version) {
   if (version >= 2) {
     w.PutU8(static_cast<uint8_t>(h.ld_layers));
     w.PutU8(static_cast<uint8_t>(h.ld_weights));
-    w.PutU8(static_cast<uint8_t>((h.barycentre_removal ? 1 : 0) | (h.transform_ld ? 2 : 0)));
+    w.PutU8(static_cast<uint8_t>((h.barycentre_removal ? 1 : 0) | (h.transform_ld ? 2 : 0) |
+                                 (h.neighbour_contexts ? 0 : 4)));
   }
   return w.Take();
 }
@@ -123,11 +124,12 @@ StatusOr<StreamHeader> ParseHeader(std::span<const uint8_t> bytes, uint16_t vers
       return CorruptDataError("header: LD layer count " + std::to_string(layers) +
                               " is outside [1, 16]");
     if (weights > 1) return UnsupportedError("header: unknown LD weights " + std::to_string(weights));
-    if (flags > 3) return UnsupportedError("header: unknown flags " + std::to_string(flags));
+    if (flags > 7) return UnsupportedError("header: unknown flags " + std::to_string(flags));
     h.ld_layers = layers;
     h.ld_weights = static_cast<LdWeights>(weights);
     h.barycentre_removal = flags & 1;
     h.transform_ld = flags & 2;
+    h.neighbour_contexts = !(flags & 4);
   }
   if (!r.at_end())
     return CorruptDataError("header: " + std::to_string(r.remaining()) + " unexpected bytes");
@@ -159,6 +161,7 @@ StreamInfo MakeStreamInfo(const StreamHeader& h, const ContainerView& container,
   info.ld_weights = h.ld_weights;
   info.barycentre_removal = h.barycentre_removal;
   info.transform_ld = h.transform_ld;
+  info.neighbour_contexts = h.neighbour_contexts;
   info.total_bytes = total_bytes;
   ChunkBytes& b = info.chunk_bytes;
   uint64_t payload = 0;

@@ -49,6 +49,7 @@ struct StreamHeader {
   LdWeights ld_weights = LdWeights::kUniform;
   bool barycentre_removal = false;
   bool transform_ld = false;  // TRNS payloads are trajectory_coder.h segments
+  bool neighbour_contexts = true;
 
   int32_t segment_count() const {
     const int32_t coded = frame_count - 1;

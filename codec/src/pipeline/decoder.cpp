@@ -134,6 +134,7 @@ StatusOr<DecodedAnimation> DecodeObservingSegments(std::span<const uint8_t> byte
   TransformCodingParams tp{h.transform_step(), h.improvements.cross_product,
                            h.cross_product_scale};
   tp.block_frames = h.dct_block;
+  tp.neighbour_contexts = h.neighbour_contexts;
   TrajectoryTools trajectory_tools;
   if (h.transform_ld)
     trajectory_tools =
@@ -146,6 +147,7 @@ StatusOr<DecodedAnimation> DecodeObservingSegments(std::span<const uint8_t> byte
   sp.rounding = h.residual_rounding;
   sp.block_frames = h.dct_block;
   sp.mode = h.residual_mode;
+  sp.neighbour_contexts = h.neighbour_contexts;
   std::optional<ResidualTools> tools;
   if (!version1 && h.qr > 0 && ModeNeedsTools(h.residual_mode))
     tools = BuildResidualTools(n_vertices, anim.triangles,

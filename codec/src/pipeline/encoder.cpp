@@ -29,9 +29,9 @@ namespace {
 // Per-stage cache keys: every option a stage reads (upstream stages are tracked by generation).
 using KeyStageKey = std::tuple<int>;
 using SegStageKey = std::tuple<double, int32_t, bool, bool, uint64_t>;
-using TransformStageKey = std::tuple<int, int, bool, int, int32_t, bool, int32_t, bool>;
+using TransformStageKey = std::tuple<int, int, bool, int, int32_t, bool, int32_t, bool, bool>;
 using WeightStageKey = std::tuple<int, bool, bool>;
-using ResidualStageKey = std::tuple<int, int, int32_t, int32_t, int>;
+using ResidualStageKey = std::tuple<int, int, int32_t, int32_t, int, bool>;
 using ToolsKey = std::tuple<int32_t, int>;
 
 std::vector<uint8_t> SegmentPayload(int32_t segment, std::vector<uint8_t> coded) {
@@ -172,7 +172,8 @@ StatusOr<EncodeResult> Encoder::Encode(const EncoderOptions& o, const ProgressCo
                                         segment_frames,
                                         o.transform_ld,
                                         o.dct_block,
-                                        o.barycentre_removal};
+                                        o.barycentre_removal,
+                                        o.neighbour_contexts};
   if (c.transform_key != transform_key) {
     progress.Report(0.6, "transforms");
     c.barycentres.clear();
@@ -202,6 +203,7 @@ StatusOr<EncodeResult> Encoder::Encode(const EncoderOptions& o, const ProgressCo
     TransformCodingParams tp{c.bbox_diagonal / std::ldexp(1.0, o.qt),
                              o.improvements.cross_product, o.cross_product_scale};
     tp.block_frames = o.dct_block;
+    tp.neighbour_contexts = o.neighbour_contexts;
     TrajectoryTools trajectory_tools;
     if (o.transform_ld)
       trajectory_tools =
@@ -258,8 +260,9 @@ StatusOr<EncodeResult> Encoder::Encode(const EncoderOptions& o, const ProgressCo
   if (cancelled()) return CancelledError("encoding cancelled");
 
   // 5. Residuals, segment by segment.
-  const ResidualStageKey residual_key{o.qr, static_cast<int>(o.residual_mode), o.dct_block,
-                                      o.ld_layers, static_cast<int>(o.ld_weights)};
+  const ResidualStageKey residual_key{o.qr,        static_cast<int>(o.residual_mode),
+                                      o.dct_block, o.ld_layers,
+                                      static_cast<int>(o.ld_weights), o.neighbour_contexts};
   if (c.residual_key != residual_key) {
     progress.Report(0.8, "residuals");
     const ToolsKey tools_key{o.ld_layers, static_cast<int>(o.ld_weights)};
@@ -274,6 +277,7 @@ StatusOr<EncodeResult> Encoder::Encode(const EncoderOptions& o, const ProgressCo
     rp.step = c.bbox_diagonal / std::ldexp(1.0, o.qr);
     rp.block_frames = o.dct_block;
     rp.mode = o.residual_mode;
+    rp.neighbour_contexts = o.neighbour_contexts;
     std::vector<double> target, decoded;
     for (int32_t first = 1, s = 0; first < n_frames; first += segment_frames, ++s) {
       const int32_t frames = std::min(segment_frames, n_frames - first);
@@ -323,6 +327,7 @@ StatusOr<EncodeResult> Encoder::Encode(const EncoderOptions& o, const ProgressCo
   h.ld_weights = o.ld_weights;
   h.transform_ld = o.transform_ld;
   h.barycentre_removal = o.barycentre_removal;
+  h.neighbour_contexts = o.neighbour_contexts;
   std::vector<std::pair<uint32_t, std::vector<uint8_t>>> chunks;
   chunks.emplace_back(kTagKeyFrame, c.key.bytes);
   chunks.emplace_back(kTagPartition, c.partition_payload);

@@ -80,10 +80,11 @@ void WalkLdBlock(LdCoderState& state, const ResidualBlock& b, LdPredictor predic
       PredictResidual(predictor, layers, *b.weights, v, current, f.reference,
                       f.current_prediction, f.reference_prediction, p);
       const std::span<const int32_t> context = layers.ContextOf(v);
-      const int layer_class = LayerClass(layers, v);
+      const int layer_class = b.neighbour_contexts ? LayerClass(layers, v) : 0;
       for (int a = 0; a < 3; ++a) {
         double mean = 0;
-        if (!context.empty()) {
+        if (!b.neighbour_contexts) {
+        } else if (!context.empty()) {
           for (int32_t u : context) mean += std::abs(levels[static_cast<size_t>(u) * 3 + a]);
           mean /= static_cast<double>(context.size());
         } else if (previous >= 0) {

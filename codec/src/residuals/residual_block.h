@@ -38,6 +38,9 @@ struct ResidualBlock {
   int32_t frames = 0;  // frames in the block (>= 1)
   double step = 1e-3;
   double rounding = 0.3;
+  // Context models that use the decoded neighbours' levels and the layer (else band / previous
+  // frame only): a switchable tool, so that its gain can be measured.
+  bool neighbour_contexts = true;
   const LayerDecomposition* layers = nullptr;
   const ContextWeights* weights = nullptr;
   // Encoder only (empty in the decoder): the residuals to code, whole segment.

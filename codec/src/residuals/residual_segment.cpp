@@ -66,6 +66,7 @@ ResidualBlock MakeBlock(int32_t vertex_count, const ResidualSegmentParams& p,
   b.vertex_count = vertex_count;
   b.step = p.step;
   b.rounding = p.rounding;
+  b.neighbour_contexts = p.neighbour_contexts;
   b.layers = tools ? &tools->layers : nullptr;
   b.weights = tools ? &tools->weights : nullptr;
   b.prediction = prediction;

@@ -42,6 +42,7 @@ struct ResidualSegmentParams {
   double rounding = 0.3;
   int32_t block_frames = 32;
   ResidualMode mode = ResidualMode::kAuto;
+  bool neighbour_contexts = true;  // ResidualBlock::neighbour_contexts
 };
 
 

@@ -35,7 +35,9 @@ void WalkBlock(const ResidualBlock& b, TimeTransform kind, bool spatial, const B
   for (int32_t v : layers.order) {
     const std::span<const int32_t> context = layers.ContextOf(v);
     const int32_t* neighbours = context.empty() ? &previous : context.data();
-    const size_t neighbour_size = context.empty() ? (previous >= 0 ? 1 : 0) : context.size();
+    const size_t neighbour_size = !b.neighbour_contexts ? 0
+                                  : context.empty()     ? (previous >= 0 ? 1 : 0)
+                                                        : context.size();
     for (int a = 0; a < 3; ++a) {
       std::fill(neighbour_mean.begin(), neighbour_mean.end(), 0.0);
       std::fill(prediction.begin(), prediction.end(), 0.0);

@@ -61,6 +61,7 @@ struct TransformCodingParams {
   // dead-zone rounding offset.
   int32_t block_frames = 32;
   double rounding = 0.5;
+  bool neighbour_contexts = true;
 };
 
 // Improvement 3.5: M4 ≈ M1 + (M2 - M1) x (M3 - M1) / s for the 12 coordinates `p` (M1..M4; M4 is

@@ -69,6 +69,7 @@ ResidualSegmentParams SegmentParams(const TransformCodingParams& p) {
   s.rounding = p.rounding;
   s.block_frames = p.block_frames;
   s.mode = ResidualMode::kAuto;
+  s.neighbour_contexts = p.neighbour_contexts;
   return s;
 }
 
