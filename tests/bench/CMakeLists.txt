@@ -16,7 +16,8 @@ endforeach()
 
 # bench_improvements: a plain program (RD sweeps, writes CSV + Markdown); the smoke test runs it
 # on the bundled sample with a tiny grid.
-add_executable(bench_improvements ${CMAKE_CURRENT_SOURCE_DIR}/bench_improvements.cpp)
+add_executable(bench_improvements ${CMAKE_CURRENT_SOURCE_DIR}/bench_improvements.cpp
+                                  ${CMAKE_CURRENT_SOURCE_DIR}/improvements_support.cpp)
 target_link_libraries(bench_improvements PRIVATE famc::codec)
 famc_test_defines(bench_improvements)
 add_dependencies(bench_improvements famc_sample)
