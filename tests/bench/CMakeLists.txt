@@ -26,6 +26,23 @@ add_test(NAME bench_smoke.bench_improvements
                  --csv ${CMAKE_CURRENT_BINARY_DIR}/improvements_smoke.csv)
 set_tests_properties(bench_smoke.bench_improvements PROPERTIES LABELS "bench;slow" TIMEOUT 120)
 
+# paper_table1: a famc rd/compare front's KG at the paper's Table 1 rates (adjusted FAMC).
+find_package(nlohmann_json REQUIRED)
+add_executable(paper_table1 ${CMAKE_CURRENT_SOURCE_DIR}/paper_table1.cpp
+                            ${CMAKE_CURRENT_SOURCE_DIR}/improvements_support.cpp)
+target_link_libraries(paper_table1 PRIVATE famc::codec nlohmann_json::nlohmann_json)
+add_test(NAME bench_smoke.paper_table1_rejects_unknown_sequence
+         COMMAND paper_table1 horse ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt)
+set_tests_properties(bench_smoke.paper_table1_rejects_unknown_sequence PROPERTIES
+                     LABELS "bench" PASS_REGULAR_EXPRESSION "no Table 1 data for 'horse'")
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/paper_table1_front.json
+     "{\"front\": [{\"bpfv_no_key\": 0.2, \"kg\": 1.0}, {\"bpfv_no_key\": 3.0, \"kg\": 0.02}]}")
+add_test(NAME bench_smoke.paper_table1_dance
+         COMMAND paper_table1 dance ${CMAKE_CURRENT_BINARY_DIR}/paper_table1_front.json)
+# At 0.25 bpfv the line from (0.2, 1.0) to (3.0, 0.02) is at 0.9825, the paper's 1.31: 0.750.
+set_tests_properties(bench_smoke.paper_table1_dance PROPERTIES LABELS "bench"
+                     PASS_REGULAR_EXPRESSION "0\\.25 +1\\.31 +0\\.9825 +0\\.750")
+
 # famc-bench: FAMC against Draco, meshoptimizer and zstd (tests/bench/famc_bench, README).
 find_package(meshoptimizer REQUIRED)
 find_package(PkgConfig REQUIRED)
