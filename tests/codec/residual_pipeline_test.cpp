@@ -3,13 +3,17 @@
 // for bit, their use is signalled and reported, and the staged encoder reruns only what changed.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
+#include <string>
 #include <numeric>
 
 #include "famc/decoder.h"
 #include "famc/encoder.h"
+#include "famc/io.h"
 #include "famc/metrics.h"
 #include "synthetic.h"
+#include "test_data.h"
 #include "transforms/barycentres.h"
 
 namespace famc {
@@ -97,6 +101,49 @@ TEST(ResidualPipeline, BarycentreRemovalRoundTripsAndHelpsTheOriginalModeFarFrom
   // of its distance to the origin (~30) without removal, of its distance to the barycentre with.
   EXPECT_LT(kg[1], 0.75 * kg[0]) << kg[0] << " -> " << kg[1];
 }
+
+// Every mode on the first frames of every shared sequence (real meshes: boundaries, many
+// components, non-manifold parts), with trajectory coding and barycentre removal for auto: the
+// decoder rebuilds the encoder's frames bit for bit, so the KG of the decoded file is the KG the
+// encode reports.
+class SharedSequenceRoundTrip : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(SharedSequenceRoundTrip, EveryResidualModeDecodesToTheEncodersFrames) {
+  FAMC_REQUIRE_SHARED_SEQUENCE(path, GetParam());
+  const bool single_file = std::string(GetParam()) == "eagle";  // one VRML file in its folder
+  auto full = ReadAnimation(single_file ? path / "eagle.wrl" : path);
+  ASSERT_TRUE(full.ok()) << full.status().ToString();
+  const Animation a = SubAnimation(*full, 0, std::min<int32_t>(9, full->frame_count));
+  for (ResidualMode mode : kModes) {
+    SCOPED_TRACE(ResidualModeName(mode));
+    EncoderOptions o = Options(mode, true);
+    o.target_clusters = 16;
+    o.dct_block = 4;
+    o.transform_ld = o.barycentre_removal = mode == ResidualMode::kAuto;
+    auto enc = EncodeAnimation(a, o);
+    ASSERT_TRUE(enc.ok()) << enc.status().ToString();
+    auto dec = Decode(enc->bytes);
+    ASSERT_TRUE(dec.ok()) << dec.status().ToString();
+    ExpectBitExact(*enc, *dec);
+    EXPECT_EQ(dec->residual_blocks, enc->stats.residual_blocks);
+    auto kg_decoded = KarniGotsmanError(a, dec->animation);
+    auto kg_encoded = KarniGotsmanError(a, enc->reconstruction);
+    ASSERT_TRUE(kg_decoded.ok() && kg_encoded.ok());
+    EXPECT_EQ(*kg_decoded, *kg_encoded);
+    EXPECT_LT(*kg_decoded, 5.0);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Shared, SharedSequenceRoundTrip,
+                         ::testing::Values("cow", "dance", "chicken-crossing", "horse-gallop",
+                                           "crane", "face-poses", "eagle", "walking-cat",
+                                           "openfamc-dance", "openfamc-dog",
+                                           "openfamc-handstand"),
+                         [](const auto& info) {
+                           std::string name = info.param;
+                           std::replace(name.begin(), name.end(), '-', '_');
+                           return name;
+                         });
 
 TEST(ResidualPipeline, ChangingTheResidualModeRerunsOnlyTheResidualStage) {
   Encoder encoder(std::make_shared<const Animation>(testing::WavySheet(8, 12, true)));
