@@ -16,12 +16,13 @@ namespace famc::cli {
 namespace {
 
 struct CompareArgs {
-  std::string input, mesh, a = "original", b = "improved", metric = "kg";
+  std::string input, a = "original", b = "improved", metric = "kg";
   std::string a_basis, b_basis, a_cross_scale, b_cross_scale;
   bool json = false, quiet = false;
   int points = 0;
   std::vector<int32_t> clusters;
   EncoderFlags flags;
+  ReadFlags read;
   CLI::App* sub = nullptr;
 };
 
@@ -116,7 +117,7 @@ int RunCompare(CompareArgs& args) {
       sweep[i].qr_values.push_back(
           args.points == 1 ? 9 : 4 + (10 * k + (args.points - 1) / 2) / (args.points - 1));
   }
-  auto anim = ReadInput(args.input, args.mesh, !args.quiet);
+  auto anim = ReadInput(args.input, args.read, !args.quiet);
   if (!anim.ok()) return Fail(anim.status());
   if (Status s = anim->Validate(); !s.ok()) return Fail(s);
   const auto shared = std::make_shared<const Animation>(std::move(*anim));
@@ -165,7 +166,7 @@ Registrar kRegistrar(
       auto a = std::make_shared<CompareArgs>();
       a->sub = sub;
       sub->add_option("input", a->input, "animation input")->required();
-      sub->add_option("--mesh", a->mesh, "connectivity for .pc2/.mdd input");
+      a->read.Add(sub);
       sub->add_option("--a", a->a,
                       "reference: original | improved | a list of improvements and option "
                       "assignments (e.g. improved,residual-mode=dct)")

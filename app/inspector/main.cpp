@@ -4,7 +4,9 @@
 //                  [--export OUT.png [--views both|original|decoded] [--scale 1|2|4]]
 //                  [--report OUT.pdf|OUT.html [--report-frames 0,10,20] [--report-no-rd]]
 //                  [--qt N] [--qw N] [--qr N] [--clusters N] [--mode original|improved]
-// PATH is an animation file or a folder of frames. --screenshot saves the window once PATH is
+//                  [--fps N] [--animation NAME|INDEX]
+// PATH is an animation file (a .gltf/.glb is sampled at --fps, default its key times, over
+// --animation, default the first) or a folder of frames. --screenshot saves the window once PATH is
 // loaded (or at once without PATH) and quits; --export waits for the first live encode of PATH,
 // writes the views' image plus OUT.json (parameters, camera, measures) and quits; --report waits
 // for the first live encode, computes the RD fronts (not with --report-no-rd), writes the HTML or
@@ -14,12 +16,15 @@
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QTimer>
+#include <cmath>
 #include <cstdio>
 
 #include "famc/widgets/animation_loader.h"
+#include "famc/widgets/animation_opener.h"
 #include "famc/widgets/encode_controller.h"
 #include "famc/widgets/encode_panel.h"
 #include "famc/widgets/inspector_window.h"
+#include "famc/widgets/session_export.h"
 #include "famc/widgets/surface_format.h"
 #include "famc/widgets/timeline_widget.h"
 #include "headless_report.h"
@@ -94,7 +99,17 @@ int main(int argc, char** argv) {
   parser.addOption({"qr", "Residual quantisation bits (0..24, 0 = none).", "N"});
   parser.addOption({"clusters", "Cluster count (0 = by the segmentation threshold).", "N"});
   parser.addOption({"mode", "Improvements: original (none) or improved (all five).", "MODE"});
+  parser.addOption({"fps", "glTF: sample at N frames per second (default: the key times).", "N"});
+  parser.addOption({"animation", "glTF: the animation to show, by name or index.", "A"});
   parser.process(app);
+  famc::ReadOptions read_options;
+  read_options.animation = parser.value("animation").toStdString();
+  if (parser.isSet("fps")) {
+    bool ok = false;
+    read_options.frame_rate = parser.value("fps").toDouble(&ok);
+    if (!ok || !(read_options.frame_rate > 0) || !std::isfinite(read_options.frame_rate))
+      return Usage("--fps: '" + parser.value("fps") + "' is not a positive number");
+  }
   const auto views = famc::widgets::ParseScreenshotViews(parser.value(views_option));
   if (!views.ok()) return Usage(QString::fromStdString(views.status().ToString()));
 
@@ -112,7 +127,7 @@ int main(int argc, char** argv) {
     }
   }
 
-  famc::widgets::InspectorWindow window(famc::widgets::ReadAnimationLoader());
+  famc::widgets::InspectorWindow window(famc::widgets::ReadAnimationLoader(read_options));
   famc::EncoderOptions encoder_options = window.encodePanel()->options();
   const famc::Status options_status = ApplyEncoderOptions(parser, encoder_options);
   if (!options_status.ok()) return Usage(QString::fromStdString(options_status.ToString()));
@@ -130,7 +145,7 @@ int main(int argc, char** argv) {
       QApplication::exit(ok && saved ? 0 : 1);
     });
   };
-  QObject::connect(&window, &famc::widgets::InspectorWindow::loadFinished, &window,
+  QObject::connect(window.opener(), &famc::widgets::AnimationOpener::loadFinished, &window,
                    [&](bool ok, const QString&, const QString& message) {
                      if (!ok) std::fprintf(stderr, "%s\n", qPrintable(message));
                      if (!ok && !(export_path.isEmpty() && report_path.isEmpty()))
@@ -143,7 +158,7 @@ int main(int argc, char** argv) {
     auto* controller = window.encodeController();
     auto export_and_quit = [&window, export_path, views, scale] {
       QTimer::singleShot(300, &window, [&window, export_path, views, scale] {
-        const famc::Status status = window.exportScreenshot(export_path, *views, scale);
+        const famc::Status status = window.exporter()->exportScreenshot(export_path, *views, scale);
         if (!status.ok()) std::fprintf(stderr, "%s\n", status.ToString().c_str());
         QApplication::exit(status.ok() ? 0 : 1);
       });
@@ -163,7 +178,7 @@ int main(int argc, char** argv) {
 
   const QStringList paths = parser.positionalArguments();
   if (!paths.isEmpty()) {
-    window.openPath(paths.first());
+    window.opener()->open(paths.first());
   } else if (!export_path.isEmpty() || !report_path.isEmpty()) {
     return Usage(!export_path.isEmpty() ? "--export needs a PATH to encode"
                                         : "--report needs a PATH to encode");

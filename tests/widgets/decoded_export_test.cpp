@@ -12,10 +12,12 @@
 #include <iterator>
 
 #include "famc/io.h"
+#include "famc/widgets/core/inspection_session.h"
 #include "famc/widgets/decoded_export.h"
 #include "famc/widgets/encode_controller.h"
 #include "famc/widgets/encode_panel.h"
 #include "famc/widgets/inspector_window.h"
+#include "famc/widgets/session_export.h"
 #include "gui_test_support.h"
 
 using famc::widgets::DecodedExportFormat;
@@ -65,6 +67,25 @@ class DecodedExportTest : public QObject {
     QCOMPARE(DecodedExportFormatForPath("/x/a.PC2", false), DecodedExportFormat::kPc2);
     QCOMPARE(DecodedExportFormatForPath("/x/frames", false), DecodedExportFormat::kObjFrames);
     QCOMPARE(DecodedExportFormatForPath("/x/frames", true), DecodedExportFormat::kPlyFrames);
+    QCOMPARE(DecodedExportFormatForPath("/x/a.GLB", false), DecodedExportFormat::kGlb);
+    QCOMPARE(DecodedExportFormatForPath("/x/a.gltf", true), DecodedExportFormat::kGltf);
+  }
+
+  void gltfExportsReadBackWithTheDecodedCounts() {
+    QTemporaryDir dir;
+    for (const auto& [name, format] : {std::pair{"decoded.glb", DecodedExportFormat::kGlb},
+                                       std::pair{"decoded.gltf", DecodedExportFormat::kGltf}}) {
+      const QString path = dir.filePath(name);
+      QVERIFY(famc::widgets::ExportDecoded(*outcome_, format, path.toStdString()).ok());
+      auto read = famc::ReadAnimation(path.toStdString());
+      QVERIFY2(read.ok(), read.status().ToString().c_str());
+      QCOMPARE(read->frame_count, outcome_->decoded->frame_count);
+      QCOMPARE(read->vertex_count, outcome_->decoded->vertex_count);
+      QVERIFY(read->triangles == outcome_->decoded->triangles);
+      QCOMPARE(read->frame_rate, outcome_->decoded->frame_rate);
+      QCOMPARE(ReadBytes(path).size() > 4 && ReadBytes(path)[0] == 'g',
+               format == DecodedExportFormat::kGlb);
+    }
   }
 
   void streamExportWritesTheEncodedBytes() {
@@ -132,19 +153,21 @@ class DecodedExportTest : public QObject {
     InspectorWindow window(NoLoader());
     QTemporaryDir dir;
     const famc::Status before =
-        window.exportDecoded(dir.filePath("x.famc"), DecodedExportFormat::kFamcStream);
+        window.exporter()->exportDecoded(dir.filePath("x.famc"), DecodedExportFormat::kFamcStream);
     QCOMPARE(before.code(), famc::StatusCode::kInvalidArgument);
     QSignalSpy ready(window.encodeController(), &EncodeController::resultReady);
-    QVERIFY(window.setOriginal(sphere_).ok());
+    QVERIFY(window.session()->setOriginal(sphere_).ok());
     QVERIFY(ready.wait(30000));
-    QVERIFY(window.exportDecoded(dir.filePath("x.famc"), DecodedExportFormat::kFamcStream).ok());
+    QVERIFY(window.exporter()
+                ->exportDecoded(dir.filePath("x.famc"), DecodedExportFormat::kFamcStream)
+                .ok());
     QVERIFY(ReadBytes(dir.filePath("x.famc")) == window.encodeController()->lastResult()->bytes);
   }
 
   void targetRateChoosesParametersAndShowsThem() {
     InspectorWindow window(NoLoader());
     QSignalSpy ready(window.encodeController(), &EncodeController::resultReady);
-    QVERIFY(window.setOriginal(sphere_).ok());
+    QVERIFY(window.session()->setOriginal(sphere_).ok());
     QVERIFY(ready.wait(30000));
     const double fixed_bpfv = window.encodeController()->lastResult()->stats.bpfv;
     famc::widgets::EncodePanel* panel = window.encodePanel();
@@ -168,7 +191,7 @@ class DecodedExportTest : public QObject {
   void unreachableTargetFailsAndKeepsTheLastResult() {
     InspectorWindow window(NoLoader());
     QSignalSpy ready(window.encodeController(), &EncodeController::resultReady);
-    QVERIFY(window.setOriginal(sphere_).ok());
+    QVERIFY(window.session()->setOriginal(sphere_).ok());
     QVERIFY(ready.wait(30000));
     const auto before = window.encodeController()->lastResult();
     QSignalSpy failed(window.encodeController(), &EncodeController::encodeFailed);
