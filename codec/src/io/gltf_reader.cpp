@@ -81,7 +81,7 @@ StatusOr<std::vector<int>> SceneRoots(const tinygltf::Model& model, const PoseEv
 
 // Every primitive of every mesh node of the scene, in depth-first pre-order of the nodes.
 StatusOr<Scene> CollectScene(const tinygltf::Model& model, const PoseEvaluator& pose,
-                             const IoLimits& limits) {
+                             const Limits& limits) {
   Scene scene;
   for (size_t s = 0; s < model.skins.size(); ++s) {
     FAMC_ASSIGN_OR_RETURN(Skin skin, ReadSkin(model, static_cast<int>(s)));
@@ -162,7 +162,7 @@ void PlaceInstance(const Instance& in, const Scene& scene, const Pose& pose, flo
 }  // namespace
 
 StatusOr<FrameTimes> ChooseFrameTimes(const fs::path& file, const std::vector<double>& keys,
-                                      double requested_rate, const IoLimits& limits) {
+                                      double requested_rate, const Limits& limits) {
   FrameTimes frames;
   const double t0 = keys.empty() ? 0.0 : keys.front();
   const double duration = keys.empty() ? 0.0 : keys.back() - t0;
@@ -203,7 +203,7 @@ namespace {
 
 StatusOr<Animation> Sample(const fs::path& file, const tinygltf::Model& model,
                            const ReadOptions& options) {
-  const IoLimits& limits = options.limits;
+  const Limits& limits = options.limits;
   AnimationClip clip;
   const bool animated = !model.animations.empty() || !options.animation.empty();
   if (animated) {

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "famc/metrics.h"
+#include "famc/rd_curve.h"
 
 namespace famc {
 
@@ -38,18 +39,6 @@ StatusOr<RdPoint> EvaluateRdPoint(Encoder& encoder, const EncoderOptions& option
   p.clusters = enc.stats.clusters;
   p.encode_seconds = enc.stats.seconds;
   return p;
-}
-
-std::vector<RdPoint> RdParetoFront(const std::vector<RdPoint>& points, bool whole_file) {
-  std::vector<RdPoint> sorted = points;
-  auto rate = [&](const RdPoint& p) { return whole_file ? p.bpfv : p.bpfv_no_key; };
-  std::sort(sorted.begin(), sorted.end(), [&](const RdPoint& a, const RdPoint& b) {
-    return rate(a) != rate(b) ? rate(a) < rate(b) : a.kg < b.kg;
-  });
-  std::vector<RdPoint> front;
-  for (const RdPoint& p : sorted)
-    if (front.empty() || p.kg < front.back().kg) front.push_back(p);
-  return front;
 }
 
 double OriginalEnergy(const Animation& a) {
@@ -114,7 +103,7 @@ class Sweeper {
     return p;
   }
   RdSweepResult Take() {
-    result_.front = RdParetoFront(result_.points);
+    result_.front = ParetoFront(result_.points, &RdPoint::bpfv_no_key, &RdPoint::kg);
     progress_.Report(1.0, "rd sweep");
     return std::move(result_);
   }
