@@ -72,8 +72,17 @@ nlohmann::json ChunkBytesJson(const ChunkBytes& b) {
           {"residuals", b.residuals}};
 }
 
+nlohmann::json BlockCountsJson(const ResidualBlockCounts& counts) {
+  nlohmann::json j = nlohmann::json::object();
+  for (int m = 0; m < kCodedResidualModeCount; ++m)
+    if (counts[m] > 0) j[ResidualModeName(static_cast<ResidualMode>(m))] = counts[m];
+  return j;
+}
+
 nlohmann::json StatsJson(const EncodeStats& s) {
   return {{"bytes", s.bytes},
+          {"residual_blocks", BlockCountsJson(s.residual_blocks)},
+          {"transform_blocks", BlockCountsJson(s.transform_blocks)},
           {"bpfv", s.bpfv},
           {"bpfv_no_key", s.bpfv_no_key},
           {"bytes_per_chunk", ChunkBytesJson(s.chunk_bytes)},
@@ -117,6 +126,11 @@ nlohmann::json StreamOptionsJson(const StreamInfo& i) {
   o.basis = i.basis;
   o.cross_product_scale = i.cross_product_scale;
   o.improvements = i.improvements;
+  o.ld_layers = i.ld_layers;
+  o.ld_weights = i.ld_weights;
+  o.neighbour_contexts = i.neighbour_contexts;
+  o.transform_ld = i.transform_ld;
+  o.barycentre_removal = i.barycentre_removal;
   nlohmann::json out = nlohmann::json::object();
   for (const OptionSpec& spec : OptionTable())
     if (spec.in_stream_header) out[spec.key] = OptionValueJson(spec.get(o));

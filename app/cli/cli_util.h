@@ -54,6 +54,8 @@ bool IsFamcStream(const std::string& path);
 // `famc info` on a .famc file: header and bytes per chunk. Returns the exit code.
 int RunInfoOnStream(const std::string& path, bool json);
 
+// {mode name: blocks} of the modes used.
+nlohmann::json BlockCountsJson(const ResidualBlockCounts& counts);
 nlohmann::json StatsJson(const EncodeStats& stats);
 nlohmann::json ChunkBytesJson(const ChunkBytes& bytes);
 nlohmann::json RdPointJson(const RdPoint& point);

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <memory>
+#include <sstream>
 #include <vector>
 
 #include "cli_util.h"
@@ -137,7 +138,8 @@ Registrar kRegistrar(
                       "reference: original | improved | a list of improvements, and/or "
                       "KEY=VALUE options, comma-separated (e.g. residual-mode=dct,qw=10)")
           ->capture_default_str();
-      sub->add_option("--b", a->b, "candidate: as --a")->capture_default_str();
+      sub->add_option("--b", a->b, "candidate: as --a (e.g. residual-mode=auto)")
+          ->capture_default_str();
       sub->add_option("--metric", a->metric, "kg | sted: the distortion of the fronts and measures")
           ->capture_default_str();
       sub->add_option("--points", a->points,

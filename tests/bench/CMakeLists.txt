@@ -16,7 +16,8 @@ endforeach()
 
 # bench_improvements: a plain program (RD sweeps, writes CSV + Markdown); the smoke test runs it
 # on the bundled sample with a tiny grid.
-add_executable(bench_improvements ${CMAKE_CURRENT_SOURCE_DIR}/bench_improvements.cpp)
+add_executable(bench_improvements ${CMAKE_CURRENT_SOURCE_DIR}/bench_improvements.cpp
+                                  ${CMAKE_CURRENT_SOURCE_DIR}/improvements_support.cpp)
 target_link_libraries(bench_improvements PRIVATE famc::codec)
 famc_test_defines(bench_improvements)
 add_dependencies(bench_improvements famc_sample)
@@ -36,6 +37,22 @@ target_compile_definitions(bench_scaling PRIVATE
 add_dependencies(bench_scaling famc famc-make-sample famc_sample)
 add_test(NAME bench_smoke.bench_scaling COMMAND bench_scaling --smoke)
 set_tests_properties(bench_smoke.bench_scaling PROPERTIES LABELS bench TIMEOUT 300)
+
+# paper_table1: a famc rd/compare front's KG at the paper's Table 1 rates (adjusted FAMC).
+add_executable(paper_table1 ${CMAKE_CURRENT_SOURCE_DIR}/paper_table1.cpp
+                            ${CMAKE_CURRENT_SOURCE_DIR}/improvements_support.cpp)
+target_link_libraries(paper_table1 PRIVATE famc::codec nlohmann_json::nlohmann_json)
+add_test(NAME bench_smoke.paper_table1_rejects_unknown_sequence
+         COMMAND paper_table1 horse ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt)
+set_tests_properties(bench_smoke.paper_table1_rejects_unknown_sequence PROPERTIES
+                     LABELS "bench" PASS_REGULAR_EXPRESSION "no Table 1 data for 'horse'")
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/paper_table1_front.json
+     "{\"front\": [{\"bpfv_no_key\": 0.2, \"kg\": 1.0}, {\"bpfv_no_key\": 3.0, \"kg\": 0.02}]}")
+add_test(NAME bench_smoke.paper_table1_dance
+         COMMAND paper_table1 dance ${CMAKE_CURRENT_BINARY_DIR}/paper_table1_front.json)
+# At 0.25 bpfv the line from (0.2, 1.0) to (3.0, 0.02) is at 0.9825, the paper's 1.31: 0.750.
+set_tests_properties(bench_smoke.paper_table1_dance PROPERTIES LABELS "bench"
+                     PASS_REGULAR_EXPRESSION "0\\.25 +1\\.31 +0\\.9825 +0\\.750")
 
 # famc-bench: FAMC against Draco, meshoptimizer and zstd (tests/bench/famc_bench, README).
 find_package(meshoptimizer REQUIRED)

@@ -83,7 +83,7 @@ Bytes Serialise(const CraftedStream& s) {
   chunks.emplace_back(kTagWeights, s.weights);
   for (size_t i = 0; i < s.transforms.size(); ++i)
     chunks.emplace_back(kTagTransforms, SegmentPayload(static_cast<int32_t>(i), s.transforms[i]));
-  return WriteContainer(kFormatVersion, SerializeHeader(s.header), chunks);
+  return WriteContainer(kFormatVersion, SerializeHeader(s.header, kFormatVersion), chunks);
 }
 
 StreamHeader Header(int32_t vertices, int32_t frames, int32_t triangles, int32_t clusters) {

@@ -50,6 +50,14 @@ constexpr OptionRow kOptionRows[] = {
     {"residual_mode", [](EncoderOptions& o) { o.residual_mode = ResidualMode::kTemporal; },
      FirstStage::kResiduals},
     {"dct_block", [](EncoderOptions& o) { o.dct_block = 2; }, FirstStage::kResiduals},
+    {"ld_layers", [](EncoderOptions& o) { o.ld_layers = 2; }, FirstStage::kResiduals},
+    {"ld_weights", [](EncoderOptions& o) { o.ld_weights = LdWeights::kUniform; },
+     FirstStage::kResiduals},
+    {"transform_ld", [](EncoderOptions& o) { o.transform_ld = true; }, FirstStage::kTransforms},
+    {"barycentre_removal", [](EncoderOptions& o) { o.barycentre_removal = true; },
+     FirstStage::kTransforms},
+    {"neighbour_contexts", [](EncoderOptions& o) { o.neighbour_contexts = false; },
+     FirstStage::kResiduals},
     {"improvements.virtual_edges",
      [](EncoderOptions& o) { o.improvements.virtual_edges ^= true; },
      FirstStage::kSegmentation},
@@ -79,6 +87,7 @@ EncoderOptions Base() {
   o.threshold = 0.01;
   o.segment_frames = 5;
   o.dct_block = 4;
+  o.residual_mode = ResidualMode::kAuto;  // so that the LD layers and weights matter
   o.improvements.virtual_edges = false;
   o.threads = 2;
   return o;

@@ -1,11 +1,13 @@
-// The stream header's coding parameters: a header round-trips, and a crafted header whose qt, qw,
-// qr, key-frame bits or DCT block lies outside the option table's range is refused as corrupt,
-// naming the option (the decoder and EncoderOptions::Validate share the table's ranges).
+// The stream header's coding parameters: a header round-trips (format versions 1 and 2), and a
+// crafted header whose qt, qw, qr, key-frame bits, DCT block or (version 2) LD layer count lies
+// outside the option table's range is refused as corrupt, naming the option (the decoder and
+// EncoderOptions::Validate share the table's ranges).
 #include <gtest/gtest.h>
 
 #include <string>
 
 #include "bitstream/stream_format.h"
+#include "famc/decoder.h"
 #include "famc/option_table.h"
 
 namespace famc {
@@ -25,21 +27,43 @@ StreamHeader ValidHeader() {
   h.qr = 8;
   h.key_position_bits = 14;
   h.dct_block = 16;
+  h.ld_layers = 6;
+  h.ld_weights = LdWeights::kLeastSquares;
+  h.barycentre_removal = true;
+  h.neighbour_contexts = false;
   return h;
 }
 
+StatusOr<StreamHeader> RoundTrip(const StreamHeader& h, uint16_t version = kFormatVersion) {
+  return ParseHeader(SerializeHeader(h, version), version, {});
+}
+
 TEST(StreamHeader, RoundTripsTheCodingParameters) {
-  const StatusOr<StreamHeader> parsed = ParseHeader(SerializeHeader(ValidHeader()), {});
+  const StatusOr<StreamHeader> parsed = RoundTrip(ValidHeader());
   ASSERT_TRUE(parsed.ok()) << parsed.status().ToString();
   EXPECT_EQ(parsed->qt, 12);
   EXPECT_EQ(parsed->qw, 8);
   EXPECT_EQ(parsed->qr, 8);
   EXPECT_EQ(parsed->key_position_bits, 14);
   EXPECT_EQ(parsed->dct_block, 16);
+  EXPECT_EQ(parsed->ld_layers, 6);
+  EXPECT_EQ(parsed->ld_weights, LdWeights::kLeastSquares);
+  EXPECT_TRUE(parsed->barycentre_removal);
+  EXPECT_FALSE(parsed->transform_ld);
+  EXPECT_FALSE(parsed->neighbour_contexts);
+}
+
+TEST(StreamHeader, Version1DropsTheVersion2Fields) {
+  const StatusOr<StreamHeader> parsed = RoundTrip(ValidHeader(), 1);
+  ASSERT_TRUE(parsed.ok()) << parsed.status().ToString();
+  EXPECT_EQ(parsed->dct_block, 16);
+  EXPECT_EQ(parsed->ld_layers, StreamHeader{}.ld_layers);
+  EXPECT_FALSE(parsed->barycentre_removal);
+  EXPECT_TRUE(parsed->neighbour_contexts);
 }
 
 TEST(StreamHeader, AcceptsTheEndsOfTheTableRanges) {
-  for (const char* key : {"qt", "qw", "qr", "key_position_bits", "dct_block"}) {
+  for (const char* key : {"qt", "qw", "qr", "key_position_bits", "dct_block", "ld_layers"}) {
     const OptionSpec& spec = *FindOption(key);
     for (const double end : {spec.minimum, spec.maximum}) {
       StreamHeader h = ValidHeader();
@@ -50,7 +74,8 @@ TEST(StreamHeader, AcceptsTheEndsOfTheTableRanges) {
       if (std::string(key) == "key_position_bits")
         h.key_position_bits = static_cast<uint8_t>(value);
       if (std::string(key) == "dct_block") h.dct_block = value;
-      EXPECT_TRUE(ParseHeader(SerializeHeader(h), {}).ok()) << key << " = " << value;
+      if (std::string(key) == "ld_layers") h.ld_layers = value;
+      EXPECT_TRUE(RoundTrip(h).ok()) << key << " = " << value;
     }
   }
 }
@@ -69,11 +94,13 @@ TEST(StreamHeader, RejectsCodingParametersOutsideTheOptionTable) {
       {"key_position_bits", [](StreamHeader& h) { h.key_position_bits = 3; }},
       {"dct_block", [](StreamHeader& h) { h.dct_block = 1; }},
       {"dct_block", [](StreamHeader& h) { h.dct_block = 257; }},
+      {"ld_layers", [](StreamHeader& h) { h.ld_layers = 0; }},
+      {"ld_layers", [](StreamHeader& h) { h.ld_layers = 17; }},
   };
   for (const BadField& bad : cases) {
     StreamHeader h = ValidHeader();
     bad.corrupt(h);
-    const StatusOr<StreamHeader> parsed = ParseHeader(SerializeHeader(h), {});
+    const StatusOr<StreamHeader> parsed = RoundTrip(h);
     ASSERT_FALSE(parsed.ok()) << bad.key;
     EXPECT_EQ(parsed.status().code(), StatusCode::kCorruptData) << bad.key;
     EXPECT_NE(parsed.status().message().find(std::string("option ") + bad.key), std::string::npos)

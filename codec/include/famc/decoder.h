@@ -37,7 +37,8 @@
 
 namespace famc {
 
-inline constexpr uint16_t kFormatVersion = 1;  // the .famc format this library writes
+// The .famc format this library writes; it decodes every version from 1 to this one.
+inline constexpr uint16_t kFormatVersion = 2;
 
 // Bytes of the stream by what they code (container overhead counted under `header`).
 struct ChunkBytes {
@@ -72,9 +73,17 @@ struct StreamInfo {
   // The decoding-side improvements recorded in the header (3.3 renormalise, 3.4, 3.5); the
   // encoder-only ones (3.1, 3.2) are recorded too, for information.
   Improvements improvements;
+  int32_t ld_layers = 1;  // version 2: layers of the LD modes
+  LdWeights ld_weights = LdWeights::kUniform;
+  bool barycentre_removal = false;  // version 2: per-frame barycentres removed before skinning
+  bool transform_ld = false;        // version 2: control points coded as trajectories
+  bool neighbour_contexts = true;   // version 2: residual contexts from decoded neighbours
   ChunkBytes chunk_bytes;
   uint64_t total_bytes = 0;
 };
+
+// Residual blocks coded by each mode (index = ResidualMode, kDct .. kLiftLd).
+using ResidualBlockCounts = std::array<int32_t, kCodedResidualModeCount>;
 
 // Per-vertex skinning weights in CSR form: vertex v uses clusters
 // cluster[offset[v] .. offset[v+1]) with weights weight[...]; the first entry is its own cluster.
@@ -91,6 +100,8 @@ struct DecodedAnimation {
   std::vector<std::array<int32_t, 2>> virtual_edges;
   VertexWeights weights;
   StreamInfo info;
+  ResidualBlockCounts residual_blocks{};   // version 2; all 0 for version 1 or qr == 0
+  ResidualBlockCounts transform_blocks{};  // version 2 with transform_ld; else all 0
 };
 
 // The decoder's former name for Limits (famc/limits.h); kept so that older code compiles.
@@ -115,9 +126,10 @@ StatusOr<DecodedAnimation> Decode(std::span<const uint8_t> bytes,
 // and is returned by DecodeToSink.
 using FrameSink = std::function<Status(int32_t first, std::span<const float> frames)>;
 
-// famc::Decode, but the frames go to `sink` block by block (at most a DCT block, or 32 frames,
-// each) instead of into memory, so the decoder holds about two blocks of frames whatever the
-// length: for writing a file frame by frame. The result has no positions (animation.positions is
+// famc::Decode, but the frames go to `sink` block by block (at most dct_block frames, 8 for a
+// format-1 temporal stream or 32 without residuals, each; every residual mode of format 2 too)
+// instead of into memory, so the decoder holds about two blocks of frames whatever the length:
+// for writing a file frame by frame. The result has no positions (animation.positions is
 // empty; its counts, connectivity, partition and weights are set). Same errors as Decode, plus
 // the sink's; kInvalidArgument for an empty sink. Called on the calling thread.
 StatusOr<DecodedAnimation> DecodeToSink(std::span<const uint8_t> bytes,

@@ -67,17 +67,43 @@ inline constexpr OptionChoice kCrossProductScaleChoices[] = {
     {"geometric", "Geometric mean", "divided by sqrt(|M2-M1| |M3-M1|): exact for uniform scale"},
 };
 
+// How residuals are coded (DESIGN.md 4.5). Every mode uses the dead-zone quantiser of step_R.
+// Format version 1 knows kDct and kTemporal only; the others need version 2.
 enum class ResidualMode : uint8_t {
-  kDct = 0,       // DCT-II along time over blocks of frames, dead-zone quantiser
-  kTemporal = 1,  // closed-loop previous-frame (DPCM) prediction, dead-zone quantiser
+  kDct = 0,       // DCT-II along time over blocks of frames
+  kTemporal = 1,  // closed-loop previous-frame (DPCM) prediction
+  kLift = 2,      // 5/3 lifting wavelet along time (the MPEG reference's alternative to the DCT)
+  kLd = 3,        // Layered Decomposition: spatial + previous-frame prediction from decoded
+                  // coarser-layer neighbours, closed loop, context-adaptive levels
+  kDctLd = 4,     // DCT along time, LD spatial prediction of the coefficients
+  kLiftLd = 5,    // lifting along time, LD spatial prediction of the coefficients
+  kAuto = 6,      // per block of frames the mode above of least rate-distortion cost
 };
+inline constexpr int kCodedResidualModeCount = 6;  // kDct .. kLiftLd (what a block can use)
+
 inline constexpr OptionChoice kResidualModeChoices[] = {
     {"dct", "DCT along time", "DCT-II along time over blocks of frames, dead-zone quantiser"},
     {"temporal", "Temporal DPCM", "closed-loop previous-frame prediction, dead-zone quantiser",
      "dpcm"},
+    {"lift", "Lifting along time", "5/3 lifting wavelet along time (the MPEG reference's)"},
+    {"ld", "Layered decomposition", "spatial + previous-frame prediction from coarser layers"},
+    {"dct-ld", "DCT + LD", "DCT along time, coefficients predicted from coarser layers"},
+    {"lift-ld", "Lifting + LD", "lifting along time, coefficients predicted from coarser layers"},
+    {"auto", "Auto (per block)", "per block of frames the mode above of least RD cost"},
 };
-// The name of kResidualModeChoices ("dct", "temporal"; "unknown" outside the array) and its
-// inverse (the alias "dpcm" too); InvalidArgument listing the names for any other text.
+
+// The spatial weights of the LD modes over a vertex's context.
+enum class LdWeights : uint8_t {
+  kUniform = 0,       // the context mean (MPEG reference)
+  kLeastSquares = 1,  // key-frame least-squares weights with linear precision (Bici & Akar 2010)
+};
+inline constexpr OptionChoice kLdWeightsChoices[] = {
+    {"uniform", "Uniform", "the context mean (MPEG reference)"},
+    {"least-squares", "Least squares", "key-frame least-squares weights (Bici & Akar 2010)"},
+};
+
+// The name of kResidualModeChoices ("dct", "temporal", ..., "auto"; "unknown" outside the array)
+// and its inverse (the alias "dpcm" too); InvalidArgument listing the names for any other text.
 StatusOr<ResidualMode> ParseResidualMode(const std::string& text);
 const char* ResidualModeName(ResidualMode mode);
 
@@ -99,7 +125,20 @@ struct EncoderOptions {
   // Frames per independently decodable segment (0 = one segment with every frame).
   int32_t segment_frames = 0;
   ResidualMode residual_mode = ResidualMode::kDct;
-  int32_t dct_block = 32;  // frames per DCT block (kDct)
+  int32_t dct_block = 32;  // frames per block of the residual coders (and of transform_ld)
+  // Layers of the LD modes (1 = no decimation, only the base layer's traversal order), 1..16.
+  int32_t ld_layers = 8;
+  // kLeastSquares measured 5-8 % fewer residual bytes than kUniform (dct-ld, cow).
+  LdWeights ld_weights = LdWeights::kLeastSquares;
+  // Control-point trajectories coded by the residual block coders (DCT/lifting along time, LD
+  // prediction across neighbouring clusters, auto per block) instead of frame-to-frame DPCM.
+  bool transform_ld = false;
+  // Transforms and weights fitted around each frame's barycentre (coded, chunk CENT) instead of
+  // the origin, as the MPEG reference does.
+  bool barycentre_removal = false;
+  // Context models of the format-2 residual coders that use the levels of the decoded LD
+  // neighbours and the layer (off: coefficient band and previous frame only).
+  bool neighbour_contexts = true;
 
   Improvements improvements;
   ControlPointBasis basis = ControlPointBasis::kCentroidRadius;

@@ -29,7 +29,7 @@ Improvements ImprovementsFromBits(uint8_t b) {
 }
 }  // namespace
 
-std::vector<uint8_t> SerializeHeader(const StreamHeader& h) {
+std::vector<uint8_t> SerializeHeader(const StreamHeader& h, uint16_t version) {
   ByteWriter w;
   w.PutU32(static_cast<uint32_t>(h.vertex_count));
   w.PutU32(static_cast<uint32_t>(h.frame_count));
@@ -48,10 +48,17 @@ std::vector<uint8_t> SerializeHeader(const StreamHeader& h) {
   w.PutU8(static_cast<uint8_t>(h.basis));
   w.PutU8(static_cast<uint8_t>(h.cross_product_scale));
   w.PutU8(ImprovementBits(h.improvements));
+  if (version >= 2) {
+    w.PutU8(static_cast<uint8_t>(h.ld_layers));
+    w.PutU8(static_cast<uint8_t>(h.ld_weights));
+    w.PutU8(static_cast<uint8_t>((h.barycentre_removal ? 1 : 0) | (h.transform_ld ? 2 : 0) |
+                                 (h.neighbour_contexts ? 0 : 4)));
+  }
   return w.Take();
 }
 
-StatusOr<StreamHeader> ParseHeader(std::span<const uint8_t> bytes, const Limits& limits) {
+StatusOr<StreamHeader> ParseHeader(std::span<const uint8_t> bytes, uint16_t version,
+                                   const Limits& limits) {
   ByteReader r(bytes, "header");
   StreamHeader h;
   // A count: kCorruptData outside [min_value, max_value] (what a valid stream can hold), then
@@ -112,7 +119,10 @@ StatusOr<StreamHeader> ParseHeader(std::span<const uint8_t> bytes, const Limits&
   for (const char* key : {"qt", "qw", "qr", "key_position_bits", "dct_block"})
     if (const Status s = CheckOption(coded, *FindOption(key)); !s.ok())
       return CorruptDataError("header: " + s.message());
-  if (mode > 1) return UnsupportedError("header: unknown residual mode " + std::to_string(mode));
+  const int max_mode = version >= 2 ? static_cast<int>(ResidualMode::kAuto) : 1;
+  if (mode > max_mode)
+    return UnsupportedError("header: unknown residual mode " + std::to_string(mode) +
+                            " for format version " + std::to_string(version));
   h.residual_mode = static_cast<ResidualMode>(mode);
   h.dct_block = block;
   if (!(h.residual_rounding >= 0 && h.residual_rounding <= 0.5))
@@ -123,6 +133,23 @@ StatusOr<StreamHeader> ParseHeader(std::span<const uint8_t> bytes, const Limits&
   h.cross_product_scale = static_cast<CrossProductScale>(cross);
   if (imp >= 32) return UnsupportedError("header: unknown improvement flags");
   h.improvements = ImprovementsFromBits(imp);
+  if (version >= 2) {
+    FAMC_ASSIGN_OR_RETURN(const uint8_t layers, r.GetU8());
+    FAMC_ASSIGN_OR_RETURN(const uint8_t weights, r.GetU8());
+    FAMC_ASSIGN_OR_RETURN(const uint8_t flags, r.GetU8());
+    coded.ld_layers = layers;
+    if (const Status s = CheckOption(coded, *FindOption("ld_layers")); !s.ok())
+      return CorruptDataError("header: " + s.message());
+    if (weights > 1) return UnsupportedError("header: unknown LD weights " + std::to_string(weights));
+    if (flags > 7) return UnsupportedError("header: unknown flags " + std::to_string(flags));
+    h.ld_layers = layers;
+    h.ld_weights = static_cast<LdWeights>(weights);
+    h.barycentre_removal = flags & 1;
+    h.transform_ld = flags & 2;
+    h.neighbour_contexts = !(flags & 4);
+  }
+  if (!r.at_end())
+    return CorruptDataError("header: " + std::to_string(r.remaining()) + " unexpected bytes");
   return h;
 }
 
@@ -147,6 +174,11 @@ StreamInfo MakeStreamInfo(const StreamHeader& h, const ContainerView& container,
   info.basis = h.basis;
   info.cross_product_scale = h.cross_product_scale;
   info.improvements = h.improvements;
+  info.ld_layers = h.ld_layers;
+  info.ld_weights = h.ld_weights;
+  info.barycentre_removal = h.barycentre_removal;
+  info.transform_ld = h.transform_ld;
+  info.neighbour_contexts = h.neighbour_contexts;
   info.total_bytes = total_bytes;
   ChunkBytes& b = info.chunk_bytes;
   uint64_t payload = 0;
@@ -165,6 +197,8 @@ StreamInfo MakeStreamInfo(const StreamHeader& h, const ContainerView& container,
       b.transforms += n;
     else if (c.tag == kTagResiduals)
       b.residuals += n;
+    else if (c.tag == kTagBarycentres)
+      b.transforms += n;  // global motion: counted with the transforms
     else
       payload -= n;  // unknown chunks count as container overhead
   }

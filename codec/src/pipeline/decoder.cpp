@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "bitstream/byte_io.h"
@@ -16,7 +17,10 @@
 #include "pipeline/decoder_segments.h"
 #include "pipeline/segment_decoder.h"
 #include "residuals/residual_coder.h"
+#include "residuals/residual_segment.h"
+#include "transforms/barycentres.h"
 #include "transforms/cluster_transforms.h"
+#include "transforms/trajectory_coder.h"
 #include "weights/skinning_prediction.h"
 #include "weights/skinning_weights.h"
 
@@ -32,7 +36,8 @@ struct Parsed {
 StatusOr<Parsed> ParseStream(std::span<const uint8_t> bytes, const Limits& limits) {
   Parsed p;
   FAMC_ASSIGN_OR_RETURN(p.container, ParseContainer(bytes, kFormatVersion));
-  FAMC_ASSIGN_OR_RETURN(p.header, ParseHeader(p.container.header, limits));
+  FAMC_ASSIGN_OR_RETURN(p.header,
+                        ParseHeader(p.container.header, p.container.version, limits));
   // The output must stay within a fixed multiple of the input (a corrupt frame or vertex count
   // must not allocate gigabytes from a few hundred bytes).
   const int64_t positions = int64_t{p.header.frame_count} * p.header.vertex_count * 3;
@@ -70,6 +75,11 @@ struct DecodeSetup {
   std::vector<float> key_frame;
   ClusterGeometry geometry;
   SkinningPredictor predictor;
+  // Format 2: the LD tools (an LD-ordered residual mode), the trajectory tools (transform_ld) and
+  // the decoded barycentres (barycentre removal, F x 3).
+  std::optional<ResidualTools> residual_tools;
+  std::optional<TrajectoryTools> trajectory_tools;
+  std::vector<double> barycentres;
 };
 
 StatusOr<std::unique_ptr<DecodeSetup>> Prepare(std::span<const uint8_t> bytes,
@@ -104,7 +114,19 @@ StatusOr<std::unique_ptr<DecodeSetup>> Prepare(std::span<const uint8_t> bytes,
   FAMC_ASSIGN_OR_RETURN(out.virtual_edges, DecodeVirtualEdges(edge_bytes, n_vertices));
   out.cluster_adjacency =
       ClusterAdjacency(out.partition, h.cluster_count, key.triangles, out.virtual_edges);
-  setup->geometry = BuildClusterGeometry(key.positions, out.partition, h.cluster_count, h.basis);
+  // Barycentre removal: the transforms and weights work on the key frame centred on ĝ_0.
+  std::vector<float> centred_key;
+  if (h.barycentre_removal) {
+    FAMC_ASSIGN_OR_RETURN(const auto cent_bytes, RequireChunk(p.container, kTagBarycentres));
+    const std::vector<double> g0 = FrameBarycentres(key.positions, n_vertices, 1);
+    if (!DecodeBarycentres(cent_bytes, g0.data(), h.frame_count, h.transform_step() / 4,
+                           setup->barycentres))
+      return CorruptDataError("chunk CENT: entropy-coded barycentres are corrupt");
+    centred_key = CentredPositions(key.positions, n_vertices, 1, setup->barycentres);
+  }
+  const std::span<const float> fit_key =
+      h.barycentre_removal ? std::span<const float>(centred_key) : key.positions;
+  setup->geometry = BuildClusterGeometry(fit_key, out.partition, h.cluster_count, h.basis);
 
   FAMC_ASSIGN_OR_RETURN(const auto weight_bytes, RequireChunk(p.container, kTagWeights));
   {
@@ -116,7 +138,13 @@ StatusOr<std::unique_ptr<DecodeSetup>> Prepare(std::span<const uint8_t> bytes,
         DecodeWeights(dec, out.partition, out.cluster_adjacency, wp,
                       PerByteAllowance(weight_bytes.size(), options.limits.max_weights_per_byte)));
   }
-  setup->predictor = SkinningPredictor(key.positions, out.weights, h.cluster_count);
+  setup->predictor = SkinningPredictor(fit_key, out.weights, h.cluster_count);
+  if (h.transform_ld)
+    setup->trajectory_tools =
+        BuildTrajectoryTools(h.cluster_count, out.cluster_adjacency, h.improvements.cross_product);
+  if (p.container.version >= 2 && h.qr > 0 && ModeNeedsTools(h.residual_mode))
+    setup->residual_tools = BuildResidualTools(n_vertices, key.triangles, key.positions,
+                                               h.ld_layers, h.ld_weights);
 
   Animation& anim = out.animation;
   anim.vertex_count = n_vertices;
@@ -133,8 +161,15 @@ StatusOr<std::unique_ptr<DecodeSetup>> Prepare(std::span<const uint8_t> bytes,
 Status DecodeSegments(DecodeSetup& setup, const DecoderOptions& options,
                       const SegmentObserver& observer, const FrameSink& sink) {
   const StreamHeader& h = setup.parsed.header;
-  const SegmentDecodeModel model{h, setup.parsed.container, setup.geometry, setup.predictor,
-                                 options.limits.max_transforms_per_byte};
+  const SegmentDecodeModel model{
+      h,
+      setup.parsed.container,
+      setup.geometry,
+      setup.predictor,
+      static_cast<double>(options.limits.max_transforms_per_byte),
+      setup.residual_tools ? &*setup.residual_tools : nullptr,
+      setup.trajectory_tools ? &*setup.trajectory_tools : nullptr,
+      setup.barycentres};
   const int32_t segments = h.segment_count();
   const size_t frame_size = static_cast<size_t>(h.vertex_count) * 3;
   std::vector<float>& positions = setup.out.animation.positions;
@@ -154,9 +189,20 @@ Status DecodeSegments(DecodeSetup& setup, const DecoderOptions& options,
     options.progress.Report(static_cast<double>(frames_done) / h.frame_count, "decode");
     return Status::Ok();
   };
+  // Blocks per mode, per segment (segments may run in parallel), summed at the end.
+  std::vector<SegmentBlockCounts> counts(segments);
+  auto add_counts = [&] {
+    for (const SegmentBlockCounts& c : counts)
+      for (int m = 0; m < kCodedResidualModeCount; ++m) {
+        setup.out.residual_blocks[m] += c.residual[m];
+        setup.out.transform_blocks[m] += c.transform[m];
+      }
+  };
   if (sink || observer || segments < 2 || ResolveThreadCount(options.threads) < 2) {
     for (int32_t s = 0; s < segments; ++s)
-      FAMC_RETURN_IF_ERROR(DecodeSegment(model, s, target, options.threads, options.progress));
+      FAMC_RETURN_IF_ERROR(
+          DecodeSegment(model, s, target, options.threads, options.progress, &counts[s]));
+    add_counts();
     return Status::Ok();
   }
   // Independent segments on separate threads (each one serial inside), writing disjoint frames.
@@ -165,9 +211,11 @@ Status DecodeSegments(DecodeSetup& setup, const DecoderOptions& options,
   std::vector<Status> status(segments);
   ParallelFor(segments, options.threads, [&](int64_t begin, int64_t end) {
     for (int64_t s = begin; s < end; ++s)
-      status[s] = DecodeSegment(model, static_cast<int32_t>(s), quiet, 1, options.progress);
+      status[s] =
+          DecodeSegment(model, static_cast<int32_t>(s), quiet, 1, options.progress, &counts[s]);
   });
   for (const Status& st : status) FAMC_RETURN_IF_ERROR(st);
+  add_counts();
   options.progress.Report(1.0, "decode");
   return Status::Ok();
 }

@@ -59,12 +59,15 @@ struct Encoder::Cache {
   std::optional<Cached<TransformsKey, TransformsStage>> transforms;
   std::optional<Cached<WeightsKey, WeightsStage>> weights;
   std::optional<Cached<ResidualsKey, ResidualsStage>> residuals;
+  // Built from the key frame when an LD-ordered residual mode first needs them.
+  std::optional<Cached<ResidualToolsKey, ResidualTools>> residual_tools;
 
   // Drops `first` and every stage after it (their inputs are about to change).
   void DropFrom(Stage first) {
     switch (first) {
       case Stage::kKeyFrame:
         key_frame.reset();
+        residual_tools.reset();
         [[fallthrough]];
       case Stage::kSegmentation:
         segmentation.reset();
@@ -128,9 +131,15 @@ Status Encoder::Cache::RefreshStages(const EncoderKeys& keys, int threads,
                            keys.weights, context(0.7, 0.8));
   }));
   FAMC_RETURN_IF_ERROR(cancelled());
+  const bool needs_tools = ResidualsNeedTools(keys.residuals);
+  const ResidualToolsKey tools_key = MakeResidualToolsKey(keys.residuals);
   FAMC_RETURN_IF_ERROR(Refresh(Stage::kResiduals, residuals, keys.residuals, [&] {
+    if (needs_tools && !(residual_tools && residual_tools->key == tools_key))
+      residual_tools.emplace(Cached<ResidualToolsKey, ResidualTools>{
+          tools_key, RunResidualToolsStage(anim, key_frame->result, tools_key)});
     return RunResidualsStage(anim, key_frame->result, transforms->result, weights->result,
-                             keys.residuals, context(0.8, 1.0));
+                             keys.residuals, needs_tools ? &residual_tools->result : nullptr,
+                             context(0.8, 1.0));
   }));
   return cancelled();
 }
@@ -188,6 +197,8 @@ StatusOr<EncodeResult> Encoder::Encode(const EncoderOptions& o, const ProgressCo
   st.bpfv = 8.0 * st.bytes / vf;
   st.bpfv_no_key = 8.0 * (st.bytes - st.chunk_bytes.key_frame) / vf;
   st.clusters = stages.segmentation.segmentation.cluster_count;
+  st.residual_blocks = stages.residuals.blocks;
+  st.transform_blocks = stages.transforms.blocks;
   st.stage_seconds = c.seconds;
   st.seconds = SecondsSince(start);
   progress.Report(1.0, "done");

@@ -11,6 +11,8 @@
 #include "partition/cluster_graph.h"
 #include "partition/partition_coder.h"
 #include "residuals/residual_coder.h"
+#include "transforms/barycentres.h"
+#include "transforms/trajectory_coder.h"
 #include "weights/skinning_prediction.h"
 #include "weights/skinning_weights.h"
 
@@ -95,35 +97,90 @@ TransformsKey MakeTransformsKey(const EncoderOptions& o, int32_t frame_count) {
   const int32_t coded_frames = std::max(1, frame_count - 1);
   const int32_t segment_frames =
       o.segment_frames > 0 ? std::min(o.segment_frames, coded_frames) : coded_frames;
-  return {o.qt, o.basis, o.improvements.cross_product, o.cross_product_scale, segment_frames};
+  TransformsKey key{o.qt, o.basis, o.improvements.cross_product, o.cross_product_scale,
+                    segment_frames};
+  key.barycentre_removal = o.barycentre_removal;
+  key.transform_ld = o.transform_ld;
+  if (o.transform_ld) {
+    key.trajectory_block = o.dct_block;
+    key.trajectory_neighbour_contexts = o.neighbour_contexts;
+  }
+  return key;
 }
+
+namespace {
+
+// Barycentre removal (transforms/barycentres.h): codes the barycentres with step Δ_T / 4 and
+// centres every frame on them, the key frame replaced by its decoded positions.
+void RemoveBarycentres(const Animation& anim, std::span<const float> key_positions,
+                       double step, TransformsStage& out) {
+  const int32_t n = anim.vertex_count, frames = anim.frame_count;
+  std::vector<double> g = FrameBarycentres(anim.positions, n, frames);
+  const std::vector<double> g0 = FrameBarycentres(key_positions, n, 1);
+  std::copy(g0.begin(), g0.end(), g.begin());
+  out.barycentre_payload = EncodeBarycentres(g, step / 4, out.barycentres);
+  std::vector<float> with_key(anim.positions);
+  std::copy(key_positions.begin(), key_positions.end(), with_key.begin());
+  out.centred.vertex_count = n;
+  out.centred.frame_count = frames;
+  out.centred.positions = CentredPositions(with_key, n, frames, out.barycentres);
+}
+
+}  // namespace
 
 StatusOr<TransformsStage> RunTransformsStage(const Animation& anim, const KeyFrameStage& key_frame,
                                              const SegmentationStage& segmentation,
                                              const TransformsKey& key,
                                              const StageContext& context) {
   context.progress.Report(0.0, "transforms");
-  const std::span<const float> key_positions = key_frame.encoding.decoded_positions;
   const Segmentation& s = segmentation.segmentation;
   TransformsStage out;
-  out.geometry =
-      BuildClusterGeometry(key_positions, s.cluster_of_vertex, s.cluster_count, key.basis);
   out.step = key_frame.bbox_diagonal / std::ldexp(1.0, key.qt);
   out.segment_frames = key.segment_frames;
+  if (key.barycentre_removal)
+    RemoveBarycentres(anim, key_frame.encoding.decoded_positions, out.step, out);
+  const Animation& fit = FitAnimation(anim, out);
+  const std::span<const float> fit_key = FitKeyFrame(key_frame, out);
+  out.geometry = BuildClusterGeometry(fit_key, s.cluster_of_vertex, s.cluster_count, key.basis);
   out.transforms.assign(static_cast<size_t>(anim.frame_count - 1) * s.cluster_count, Affine{});
-  const TransformCodingParams tp{out.step, key.cross_product, key.cross_product_scale};
+  TransformCodingParams tp{out.step, key.cross_product, key.cross_product_scale};
+  TrajectoryTools trajectory_tools;
+  if (key.transform_ld) {
+    tp.block_frames = key.trajectory_block;
+    tp.neighbour_contexts = key.trajectory_neighbour_contexts;
+    trajectory_tools =
+        BuildTrajectoryTools(s.cluster_count, segmentation.adjacency, key.cross_product);
+  }
   for (const FrameSegment& seg : FrameSegments(anim.frame_count, key.segment_frames)) {
     const std::vector<Affine> fitted = FitClusterTransforms(
-        anim, key_positions, out.geometry, seg.first, seg.first + seg.frames, context.threads);
-    BinEncoder enc;
-    const std::vector<Affine> decoded =
-        EncodeTransformSegment(enc, fitted, out.geometry, seg.frames, tp);
+        fit, fit_key, out.geometry, seg.first, seg.first + seg.frames, context.threads);
+    std::vector<Affine> decoded;
+    std::vector<uint8_t> payload;
+    if (key.transform_ld) {
+      payload = EncodeTrajectorySegment(fitted, out.geometry, seg.frames, tp, trajectory_tools,
+                                        decoded, &out.blocks);
+    } else {
+      BinEncoder enc;
+      decoded = EncodeTransformSegment(enc, fitted, out.geometry, seg.frames, tp);
+      payload = enc.Finish();
+    }
     std::copy(decoded.begin(), decoded.end(),
               out.transforms.begin() + static_cast<size_t>(seg.first - 1) * s.cluster_count);
-    out.payloads.push_back(SegmentPayload(seg.index, enc.Finish()));
+    out.payloads.push_back(SegmentPayload(seg.index, std::move(payload)));
     if (context.progress.cancelled()) return Cancelled();
   }
   return out;
+}
+
+const Animation& FitAnimation(const Animation& animation, const TransformsStage& transforms) {
+  return transforms.barycentres.empty() ? animation : transforms.centred;
+}
+
+std::span<const float> FitKeyFrame(const KeyFrameStage& key_frame,
+                                   const TransformsStage& transforms) {
+  return transforms.barycentres.empty()
+             ? std::span<const float>(key_frame.encoding.decoded_positions)
+             : transforms.centred.frame(0);
 }
 
 WeightsKey MakeWeightsKey(const EncoderOptions& o) {
@@ -139,34 +196,59 @@ StatusOr<WeightsStage> RunWeightsStage(const Animation& anim, const KeyFrameStag
   // λ = (ln 2 / 6) Δ_T² (high-rate slope of a uniform quantiser of step Δ_T).
   const WeightCodingParams wp{1.0 / std::ldexp(1.0, key.qw), key.renormalise, key.one_minus_w0,
                               std::numbers::ln2 / 6 * transforms.step * transforms.step};
-  const std::span<const float> key_positions = key_frame.encoding.decoded_positions;
+  const Animation& fit = FitAnimation(anim, transforms);
+  const std::span<const float> fit_key = FitKeyFrame(key_frame, transforms);
   const Segmentation& s = segmentation.segmentation;
   WeightsStage out;
   BinEncoder enc;
-  out.weights = EncodeWeights(enc, anim, key_positions, s.cluster_of_vertex, segmentation.adjacency,
+  out.weights = EncodeWeights(enc, fit, fit_key, s.cluster_of_vertex, segmentation.adjacency,
                               transforms.transforms, wp, context.threads);
   out.payload = enc.Finish();
   const int32_t coded_frames = anim.frame_count - 1;
   out.prediction.assign(static_cast<size_t>(coded_frames) * anim.vertex_count * 3, 0.0);
-  PredictFrames(key_positions, out.weights, transforms.transforms, s.cluster_count, coded_frames,
+  PredictFrames(fit_key, out.weights, transforms.transforms, s.cluster_count, coded_frames,
                 out.prediction, context.threads);
+  if (!transforms.barycentres.empty())
+    AddBarycentres(out.prediction, anim.vertex_count, 1, coded_frames, transforms.barycentres);
   return out;
 }
 
 ResidualsKey MakeResidualsKey(const EncoderOptions& o) {
-  return {o.qr, o.residual_mode, o.dct_block};
+  return {o.qr,        o.residual_mode, o.dct_block, o.ld_layers,
+          o.ld_weights, o.neighbour_contexts};
+}
+
+bool ResidualsNeedTools(const ResidualsKey& key) {
+  return key.qr > 0 && ModeNeedsTools(key.mode);
+}
+
+ResidualToolsKey MakeResidualToolsKey(const ResidualsKey& key) {
+  return {key.ld_layers, key.ld_weights};
+}
+
+ResidualTools RunResidualToolsStage(const Animation& anim, const KeyFrameStage& key_frame,
+                                    const ResidualToolsKey& key) {
+  return BuildResidualTools(anim.vertex_count, anim.triangles,
+                            key_frame.encoding.decoded_positions, key.ld_layers, key.ld_weights);
 }
 
 StatusOr<ResidualsStage> RunResidualsStage(const Animation& anim, const KeyFrameStage& key_frame,
                                            const TransformsStage& transforms,
                                            const WeightsStage& weights, const ResidualsKey& key,
+                                           const ResidualTools* tools,
                                            const StageContext& context) {
   context.progress.Report(0.0, "residuals");
+  if (ResidualsNeedTools(key) && !tools)
+    return InternalError("residuals: the LD modes need the residual tools");
   ResidualsStage out;
   out.reconstruction.assign(weights.prediction.size(), 0.0f);
-  const ResidualCodingParams rp{key_frame.bbox_diagonal / std::ldexp(1.0, key.qr), key.mode,
-                                key.dct_block};
+  ResidualSegmentParams rp;
+  rp.step = key_frame.bbox_diagonal / std::ldexp(1.0, key.qr);
+  rp.block_frames = key.dct_block;
+  rp.mode = key.mode;
+  rp.neighbour_contexts = key.neighbour_contexts;
   const size_t frame_floats = static_cast<size_t>(anim.vertex_count) * 3;
+  std::vector<double> target, decoded;
   for (const FrameSegment& seg : FrameSegments(anim.frame_count, transforms.segment_frames)) {
     const size_t offset = static_cast<size_t>(seg.first - 1) * frame_floats;
     const size_t count = static_cast<size_t>(seg.frames) * frame_floats;
@@ -175,10 +257,15 @@ StatusOr<ResidualsStage> RunResidualsStage(const Animation& anim, const KeyFrame
     if (key.qr == 0) {
       ReconstructWithoutResiduals(prediction, reconstruction);
     } else {
-      BinEncoder enc;
-      EncodeResiduals(enc, anim, seg.first, seg.frames, prediction, rp, reconstruction,
-                      context.threads);
-      out.payloads.push_back(SegmentPayload(seg.index, enc.Finish()));
+      target.resize(count);
+      const float* original = anim.positions.data() + static_cast<size_t>(seg.first) * frame_floats;
+      for (size_t i = 0; i < count; ++i) target[i] = original[i] - prediction[i];
+      decoded.resize(count);
+      out.payloads.push_back(SegmentPayload(
+          seg.index,
+          EncodeResidualSegment(anim.vertex_count, seg.frames, target, prediction, rp,
+                                ResidualsNeedTools(key) ? tools : nullptr, decoded, &out.blocks)));
+      ReconstructWithResiduals(prediction, decoded, reconstruction);
     }
     if (context.progress.cancelled()) return Cancelled();
   }
@@ -215,6 +302,11 @@ StreamHeader HeaderOf(const Animation& anim, const EncoderKeys& keys, const Stag
   h.improvements.renormalise = keys.weights.renormalise;
   h.improvements.one_minus_w0 = keys.weights.one_minus_w0;
   h.improvements.cross_product = keys.transforms.cross_product;
+  h.ld_layers = keys.residuals.ld_layers;
+  h.ld_weights = keys.residuals.ld_weights;
+  h.transform_ld = keys.transforms.transform_ld;
+  h.barycentre_removal = keys.transforms.barycentre_removal;
+  h.neighbour_contexts = keys.residuals.neighbour_contexts;
   return h;
 }
 
@@ -227,13 +319,15 @@ StatusOr<ContainerStage> RunContainerStage(const Animation& anim, const EncoderK
   chunks.emplace_back(kTagKeyFrame, stages.key_frame.encoding.bytes);
   chunks.emplace_back(kTagPartition, stages.segmentation.partition_payload);
   chunks.emplace_back(kTagVirtualEdges, stages.segmentation.virtual_edges_payload);
+  if (keys.transforms.barycentre_removal)
+    chunks.emplace_back(kTagBarycentres, stages.transforms.barycentre_payload);
   chunks.emplace_back(kTagWeights, stages.weights.payload);
   for (size_t s = 0; s < stages.transforms.payloads.size(); ++s) {
     chunks.emplace_back(kTagTransforms, stages.transforms.payloads[s]);
     if (keys.residuals.qr > 0) chunks.emplace_back(kTagResiduals, stages.residuals.payloads[s]);
   }
   ContainerStage out;
-  out.bytes = WriteContainer(kFormatVersion, SerializeHeader(header), chunks);
+  out.bytes = WriteContainer(kFormatVersion, SerializeHeader(header, kFormatVersion), chunks);
   FAMC_ASSIGN_OR_RETURN(const ContainerView view, ParseContainer(out.bytes, kFormatVersion));
   out.chunk_bytes = MakeStreamInfo(header, view, out.bytes.size()).chunk_bytes;
   return out;

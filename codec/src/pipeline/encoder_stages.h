@@ -22,6 +22,7 @@
 #include "famc/status.h"
 #include "keyframe/keyframe_codec.h"
 #include "partition/segmentation.h"
+#include "residuals/residual_segment.h"
 #include "transforms/cluster_transforms.h"
 
 namespace famc {
@@ -72,6 +73,11 @@ struct TransformsKey {
   bool cross_product = false;  // 3.5
   CrossProductScale cross_product_scale = CrossProductScale::kRadius;
   int32_t segment_frames = 1;  // resolved: 1..max(1, F - 1)
+  bool barycentre_removal = false;
+  bool transform_ld = false;
+  // Of the trajectory coders; 0 / false unless transform_ld (the DPCM coder reads neither).
+  int32_t trajectory_block = 0;
+  bool trajectory_neighbour_contexts = false;
   bool operator==(const TransformsKey&) const = default;
 };
 struct TransformsStage {
@@ -80,7 +86,19 @@ struct TransformsStage {
   int32_t segment_frames = 1;                  // the key's, for the stages after this one
   std::vector<Affine> transforms;              // decoded, frames 1..F-1: [(f - 1) * K + c]
   std::vector<std::vector<uint8_t>> payloads;  // one TRNS payload per segment
+  ResidualBlockCounts blocks{};                // trajectory blocks per mode (transform_ld)
+  // Barycentre removal: the decoded barycentres (F x 3), their CENT payload, and the frames
+  // centred on them (frame 0 = the decoded key frame centred), which the transforms were fitted
+  // to and the weights are fitted to. All empty without barycentre removal.
+  std::vector<double> barycentres;
+  std::vector<uint8_t> barycentre_payload;
+  Animation centred;
 };
+// The frames and key frame the transforms and weights are fitted to: the input and its decoded
+// key frame, or both centred on the decoded barycentres (barycentre removal).
+const Animation& FitAnimation(const Animation& animation, const TransformsStage& transforms);
+std::span<const float> FitKeyFrame(const KeyFrameStage& key_frame,
+                                   const TransformsStage& transforms);
 // `frame_count`: the animation's, to resolve segment_frames (0 = one segment).
 TransformsKey MakeTransformsKey(const EncoderOptions& options, int32_t frame_count);
 StatusOr<TransformsStage> RunTransformsStage(const Animation& animation,
@@ -111,17 +129,35 @@ struct ResidualsKey {
   int qr = 0;
   ResidualMode mode = ResidualMode::kDct;
   int32_t dct_block = 0;
+  int32_t ld_layers = 1;
+  LdWeights ld_weights = LdWeights::kUniform;
+  bool neighbour_contexts = true;
   bool operator==(const ResidualsKey&) const = default;
 };
 struct ResidualsStage {
   std::vector<std::vector<uint8_t>> payloads;  // one RESI payload per segment; empty if qr == 0
   std::vector<float> reconstruction;           // frames 1..F-1, what the decoder will produce
+  ResidualBlockCounts blocks{};                // residual blocks coded per mode
 };
 ResidualsKey MakeResidualsKey(const EncoderOptions& options);
+// The layered decomposition and LD weights of the residual modes (residual_segment.h), built
+// from the decoded key frame; Encoder caches them under this key with the key frame.
+struct ResidualToolsKey {
+  int32_t ld_layers = 1;
+  LdWeights ld_weights = LdWeights::kUniform;
+  bool operator==(const ResidualToolsKey&) const = default;
+};
+// Whether `key`'s residuals need the tools (qr > 0 and an LD-ordered mode).
+bool ResidualsNeedTools(const ResidualsKey& key);
+ResidualToolsKey MakeResidualToolsKey(const ResidualsKey& key);
+ResidualTools RunResidualToolsStage(const Animation& animation, const KeyFrameStage& key_frame,
+                                    const ResidualToolsKey& key);
+// `tools`: non-null when ResidualsNeedTools(key).
 StatusOr<ResidualsStage> RunResidualsStage(const Animation& animation,
                                            const KeyFrameStage& key_frame,
                                            const TransformsStage& transforms,
                                            const WeightsStage& weights, const ResidualsKey& key,
+                                           const ResidualTools* tools,
                                            const StageContext& context);
 
 // Every stage's key for one set of options.

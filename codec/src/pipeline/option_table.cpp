@@ -33,6 +33,14 @@ template <auto Field>
 void SetUint64(EncoderOptions& o, const OptionValue& v) {
   o.*Field = std::get<uint64_t>(v);
 }
+template <bool EncoderOptions::*Field>
+OptionValue GetBool(const EncoderOptions& o) {
+  return o.*Field;
+}
+template <bool EncoderOptions::*Field>
+void SetBool(EncoderOptions& o, const OptionValue& v) {
+  o.*Field = std::get<bool>(v);
+}
 template <bool Improvements::*Field>
 OptionValue GetImprovement(const EncoderOptions& o) {
   return o.improvements.*Field;
@@ -149,8 +157,9 @@ constexpr OptionSpec kTable[] = {
      .set = SetEnum<&O::residual_mode, kResidualModeChoices>},
     {.key = "dct_block",
      .flag = "dct-block",
-     .label = "DCT block",
-     .help = "frames per DCT block (residual mode dct)",
+     .label = "Block frames",
+     .help = "frames per block of the residual coders (every mode; auto chooses per block) and "
+             "of the trajectory coding (transform_ld)",
      .section = kResiduals,
      .kind = K::kInt,
      .minimum = 2,
@@ -158,6 +167,36 @@ constexpr OptionSpec kTable[] = {
      .example = "8",
      .get = GetInt<&O::dct_block>,
      .set = SetInt<&O::dct_block>},
+    {.key = "ld_layers",
+     .flag = "ld-layers",
+     .label = "LD layers",
+     .help = "layers of the layered decomposition (ld, dct-ld, lift-ld, auto); 1 = no decimation",
+     .section = kResiduals,
+     .kind = K::kInt,
+     .minimum = 1,
+     .maximum = 16,
+     .example = "4",
+     .get = GetInt<&O::ld_layers>,
+     .set = SetInt<&O::ld_layers>},
+    {.key = "ld_weights",
+     .flag = "ld-weights",
+     .label = "LD weights",
+     .help = "spatial weights of the LD predictions over a vertex's decoded neighbours",
+     .section = kResiduals,
+     .kind = K::kEnum,
+     .choices = kLdWeightsChoices,
+     .example = "uniform",
+     .get = GetEnum<&O::ld_weights, kLdWeightsChoices>,
+     .set = SetEnum<&O::ld_weights, kLdWeightsChoices>},
+    {.key = "neighbour_contexts",
+     .flag = "neighbour-contexts",
+     .label = "Neighbour contexts",
+     .help = "residual context models from the decoded LD neighbours' levels and the layer",
+     .section = kResiduals,
+     .kind = K::kBool,
+     .example = "off",
+     .get = GetBool<&O::neighbour_contexts>,
+     .set = SetBool<&O::neighbour_contexts>},
     {.key = "virtual_edges",
      .flag = "virtual-edges",
      .label = "3.1 Virtual edges",
@@ -223,6 +262,25 @@ constexpr OptionSpec kTable[] = {
      .example = "radius",
      .get = GetEnum<&O::cross_product_scale, kCrossProductScaleChoices>,
      .set = SetEnum<&O::cross_product_scale, kCrossProductScaleChoices>},
+    {.key = "transform_ld",
+     .flag = "transform-ld",
+     .label = "Trajectory coding",
+     .help = "code the control-point trajectories with the residual block coders (auto per "
+             "block) instead of frame-to-frame DPCM",
+     .section = kControlPoints,
+     .kind = K::kBool,
+     .example = "on",
+     .get = GetBool<&O::transform_ld>,
+     .set = SetBool<&O::transform_ld>},
+    {.key = "barycentre_removal",
+     .flag = "barycentre-removal",
+     .label = "Barycentre removal",
+     .help = "fit transforms and weights around each frame's coded barycentre (MPEG reference)",
+     .section = kControlPoints,
+     .kind = K::kBool,
+     .example = "on",
+     .get = GetBool<&O::barycentre_removal>,
+     .set = SetBool<&O::barycentre_removal>},
     {.key = "segment_frames",
      .flag = "segment",
      .label = "Segment frames",

@@ -8,6 +8,7 @@
 #include "core/thread_pool.h"
 #include "entropy/cabac.h"
 #include "residuals/residual_coder.h"
+#include "transforms/barycentres.h"
 
 namespace famc {
 
@@ -44,6 +45,93 @@ void RunBoth(int threads, A&& a, B&& b) {
   });
 }
 
+// The transforms of the segment (frames x K): frame-to-frame DPCM or, format 2 with
+// transform_ld, trajectory coding. Call CheckTransformSegmentSize first.
+StatusOr<std::vector<Affine>> DecodeTransforms(const SegmentDecodeModel& model, int32_t s,
+                                               std::span<const uint8_t> trns, int32_t frames,
+                                               SegmentBlockCounts* counts) {
+  const StreamHeader& h = model.header;
+  TransformCodingParams tp{h.transform_step(), h.improvements.cross_product,
+                           h.cross_product_scale};
+  if (h.transform_ld) {
+    if (!model.trajectory_tools) return InternalError("trajectory coding without its tools");
+    tp.block_frames = h.dct_block;
+    tp.neighbour_contexts = h.neighbour_contexts;
+    auto decoded = DecodeTrajectorySegment(trns, model.geometry, frames, tp,
+                                           *model.trajectory_tools,
+                                           counts ? &counts->transform : nullptr);
+    if (!decoded.ok())
+      return CorruptDataError("chunk TRNS of segment " + std::to_string(s) + ": " +
+                              decoded.status().message());
+    return std::move(decoded).value();
+  }
+  BinDecoder decoder(trns);
+  std::vector<Affine> transforms = DecodeTransformSegment(decoder, model.geometry, frames, tp);
+  if (decoder.failed()) return Corrupt(kTagTransforms, s);
+  return transforms;
+}
+
+// The skinning prediction of frames [first, first + frames) from their transforms, plus the
+// frames' barycentres (barycentre removal).
+void PredictBlock(const SegmentDecodeModel& model, std::span<const Affine> transforms,
+                  int32_t first, int32_t frames, std::vector<double>& prediction, int threads) {
+  prediction.resize(static_cast<size_t>(frames) * model.header.vertex_count * 3);
+  model.predictor.Predict(transforms, frames, prediction, threads);
+  if (model.header.barycentre_removal)
+    AddBarycentres(prediction, model.header.vertex_count, first, frames, model.barycentres);
+}
+
+// Format 2. Every residual mode decodes block by block here: a block reads, besides its own
+// frames, only the decoded residuals and the prediction of the frame before it, which
+// ResidualSegmentDecoder keeps. The residual decoding is a closed loop with the reconstruction (the
+// LD modes predict from decoded neighbours, kTemporal from the previous frame), so it cannot run
+// ahead beside the transforms as format 1's levels do.
+Status DecodeSegmentV2(const SegmentDecodeModel& model, int32_t s, std::span<const uint8_t> trns,
+                       std::span<const uint8_t> resi, const BlockTarget& target, int threads,
+                       const ProgressContext& progress, SegmentBlockCounts* counts) {
+  const StreamHeader& h = model.header;
+  const SegmentRange range = SegmentFrames(h, s);
+  const int32_t k_count = h.cluster_count;
+  const bool with_residuals = h.qr > 0;
+  FAMC_ASSIGN_OR_RETURN(const std::vector<Affine> transforms,
+                        DecodeTransforms(model, s, trns, range.count, counts));
+  ResidualSegmentParams sp;
+  sp.step = h.residual_step();
+  sp.rounding = h.residual_rounding;
+  sp.block_frames = with_residuals ? h.dct_block : kBlockFramesWithoutResiduals;
+  sp.mode = h.residual_mode;
+  sp.neighbour_contexts = h.neighbour_contexts;
+  ResidualSegmentDecoder residuals(resi, h.vertex_count, range.count, sp, model.residual_tools);
+  auto segment_error = [&](const Status& st) {
+    return CorruptDataError("segment " + std::to_string(s) + ": " + st.message());
+  };
+  std::vector<double> prediction, decoded;
+  for (int32_t b = 0; b < residuals.block_count(); ++b) {
+    if (progress.cancelled()) return CancelledError("decoding cancelled");
+    const int32_t first = range.first + b * sp.block_frames, n = residuals.block_frames(b);
+    const std::span<const Affine> block_transforms =
+        std::span<const Affine>(transforms)
+            .subspan(static_cast<size_t>(b) * sp.block_frames * k_count,
+                     static_cast<size_t>(n) * k_count);
+    PredictBlock(model, block_transforms, first, n, prediction, threads);
+    const std::span<float> dst = target.buffer(first, n);
+    if (with_residuals) {
+      decoded.resize(prediction.size());
+      if (const Status st =
+              residuals.DecodeBlock(prediction, decoded, counts ? &counts->residual : nullptr);
+          !st.ok())
+        return segment_error(st);
+      ReconstructWithResiduals(prediction, decoded, dst);
+    } else {
+      ReconstructWithoutResiduals(prediction, dst);
+    }
+    FAMC_RETURN_IF_ERROR(target.done(first, n, block_transforms, prediction));
+  }
+  if (with_residuals)
+    if (const Status st = residuals.Finish(); !st.ok()) return segment_error(st);
+  return Status::Ok();
+}
+
 }  // namespace
 
 SegmentRange SegmentFrames(const StreamHeader& h, int32_t segment) {
@@ -52,11 +140,10 @@ SegmentRange SegmentFrames(const StreamHeader& h, int32_t segment) {
 }
 
 Status DecodeSegment(const SegmentDecodeModel& model, int32_t s, const BlockTarget& target,
-                     int threads, const ProgressContext& progress) {
+                     int threads, const ProgressContext& progress, SegmentBlockCounts* counts) {
   const StreamHeader& h = model.header;
   const SegmentRange range = SegmentFrames(h, s);
   const int32_t k_count = h.cluster_count;
-  const size_t frame_size = static_cast<size_t>(h.vertex_count) * 3;
   const bool with_residuals = h.qr > 0;
   FAMC_ASSIGN_OR_RETURN(const auto trns, SegmentChunk(model.container, kTagTransforms, s));
   FAMC_RETURN_IF_ERROR(CheckTransformSegmentSize(s, range.count, k_count, trns.size(),
@@ -65,6 +152,9 @@ Status DecodeSegment(const SegmentDecodeModel& model, int32_t s, const BlockTarg
   if (with_residuals) {
     FAMC_ASSIGN_OR_RETURN(resi, SegmentChunk(model.container, kTagResiduals, s));
   }
+  if (model.container.version >= 2)
+    return DecodeSegmentV2(model, s, trns, resi, target, threads, progress, counts);
+  // Format 1 (kDct or kTemporal, no format-2 tool).
   const TransformCodingParams tp{h.transform_step(), h.improvements.cross_product,
                                  h.cross_product_scale};
   const ResidualCodingParams rp{h.residual_step(), h.residual_mode, h.dct_block,
@@ -86,7 +176,7 @@ Status DecodeSegment(const SegmentDecodeModel& model, int32_t s, const BlockTarg
   ResidualDecoder residuals(h.vertex_count, rp);
   std::vector<Affine> transforms;
   std::vector<double> prediction;
-  std::vector<ResidualBlock> levels(with_residuals ? window : 0);
+  std::vector<ResidualLevels> levels(with_residuals ? window : 0);
   for (int32_t w0 = 0; w0 < blocks; w0 += window) {
     const int32_t w1 = std::min(blocks, w0 + window);
     RunBoth(
@@ -108,8 +198,7 @@ Status DecodeSegment(const SegmentDecodeModel& model, int32_t s, const BlockTarg
           std::span<const Affine>(transforms)
               .subspan(static_cast<size_t>(b) * block_frames * k_count,
                        static_cast<size_t>(n) * k_count);
-      prediction.resize(static_cast<size_t>(n) * frame_size);
-      model.predictor.Predict(block_transforms, n, prediction, threads);
+      PredictBlock(model, block_transforms, first, n, prediction, threads);
       const std::span<float> dst = target.buffer(first, n);
       if (with_residuals)
         residuals.Reconstruct(levels[b - w0], prediction, dst, threads);

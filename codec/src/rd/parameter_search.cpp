@@ -40,7 +40,9 @@ std::vector<EncoderOptions> NeighbourOptions(const EncoderOptions& o, int32_t ve
   both.qr = ClampToOptionRange("qr", o.qr + 1);
   both.qt = ClampToOptionRange("qt", o.qt + 1);
   moves.push_back(both);
-  if (o.qr > 0) {
+  // dct <-> temporal; the format-2 modes (lift, the LD modes, auto) are the caller's choice.
+  if (o.qr > 0 &&
+      (o.residual_mode == ResidualMode::kDct || o.residual_mode == ResidualMode::kTemporal)) {
     EncoderOptions other = o;
     other.residual_mode =
         o.residual_mode == ResidualMode::kDct ? ResidualMode::kTemporal : ResidualMode::kDct;

@@ -21,7 +21,8 @@ ParamKey KeyOf(const EncoderOptions& options);
 
 // The parameter sets one step from `o`: qr, qt, qw by +-1, the cluster count by x1.4 / x0.7,
 // pairs of opposite steps of two of them (trading rate between two parameters), qr and qt up
-// together, and the other residual mode. Values stay in their valid ranges.
+// together, and (from dct or temporal) the other of those two residual modes. Values stay in
+// their valid ranges.
 std::vector<EncoderOptions> NeighbourOptions(const EncoderOptions& o, int32_t vertex_count);
 
 // Accepts `candidate` over `current` (both measured).

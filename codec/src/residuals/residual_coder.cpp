@@ -3,13 +3,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <map>
-#include <memory>
-#include <numbers>
+#include <cstdlib>
 #include <vector>
 
 #include "core/thread_pool.h"
-#include "entropy/binarization.h"
+#include "residuals/time_transform.h"
 
 namespace famc {
 
@@ -19,30 +17,6 @@ constexpr int32_t kTemporalBlockFrames = 8;
 constexpr int64_t kVectorsPerChunk = 256;        // DCT vectors per parallel work item
 constexpr int64_t kParallelMinValues = 1 << 15;  // fewer values per call stay on one thread
 
-// Orthonormal DCT-II basis of length n: basis[k * n + t] = s_k cos(pi (t + 1/2) k / n).
-class DctTables {
- public:
-  const std::vector<double>& Get(int n) {
-    auto it = tables_.find(n);
-    if (it != tables_.end()) return it->second;
-    std::vector<double> b(static_cast<size_t>(n) * n);
-    for (int k = 0; k < n; ++k) {
-      const double s = k == 0 ? std::sqrt(1.0 / n) : std::sqrt(2.0 / n);
-      for (int t = 0; t < n; ++t) b[k * n + t] = s * std::cos(std::numbers::pi * (t + 0.5) * k / n);
-    }
-    return tables_.emplace(n, std::move(b)).first->second;
-  }
-
- private:
-  std::map<int, std::vector<double>> tables_;
-};
-
-int64_t DeadZoneQuantise(double x, double step, double rounding) {
-  const double a = std::min(std::abs(x) / step + rounding, 1e15);
-  const int64_t q = static_cast<int64_t>(std::floor(a));
-  return x < 0 ? -q : q;
-}
-
 constexpr int kCountContexts = 6;
 int CountContext(uint64_t previous_count) {
   if (previous_count <= 2) return static_cast<int>(previous_count);
@@ -51,53 +25,77 @@ int CountContext(uint64_t previous_count) {
   return 5;
 }
 constexpr int kBands = 10;
-int Band(int k) {
-  static constexpr std::array<int, 24> kTable = {0, 1, 2, 3, 4, 5, 5, 6, 6, 6, 7, 7,
-                                                 7, 7, 7, 8, 8, 8, 8, 8, 8, 8, 9, 9};
-  return k < 24 ? kTable[k] : 9;
-}
 
-// Context state of the DCT coefficient coder; the encoder and decoder walk it identically.
-struct DctContexts {
-  std::vector<UnsignedCoder> count =
-      std::vector<UnsignedCoder>(kCountContexts, UnsignedCoder(16, 1));
-  std::vector<SignedCoder> level = std::vector<SignedCoder>(kBands, SignedCoder(14, 0));
-  std::vector<UnsignedCoder> last_level = std::vector<UnsignedCoder>(kBands, UnsignedCoder(14, 0));
-};
-
-struct TemporalContexts {
-  std::vector<SignedCoder> level = std::vector<SignedCoder>(3, SignedCoder(14, 0));
-};
 int LevelContext(int64_t previous) {
   const int64_t a = previous < 0 ? -previous : previous;
   return a == 0 ? 0 : (a == 1 ? 1 : 2);
 }
 
-void EncodeCoefficients(BinEncoder& enc, DctContexts& ctx, std::span<const int64_t> q,
+// Walk over the vertices and axes of one DCT block. `code_vector` codes (or decodes) the
+// quantised coefficients q[0..n) of one vector and returns its count (index of the last non-zero
+// + 1); the decoded residuals go to block.decoded.
+template <typename CodeVector>
+void WalkDctBlock(const ResidualBlock& b, CodeVector&& code_vector) {
+  const int n = b.frames;
+  TimeTransformer transformer(TimeTransform::kDct);
+  std::vector<int64_t> q(n);
+  std::vector<double> e(n);
+  uint64_t previous_count[3] = {0, 0, 0};
+  for (int32_t v = 0; v < b.vertex_count; ++v)
+    for (int a = 0; a < 3; ++a) {
+      std::fill(q.begin(), q.end(), 0);
+      const uint64_t count = code_vector(v, a, previous_count[a], q);
+      previous_count[a] = count;
+      for (int k = 0; k < n; ++k) e[k] = static_cast<double>(q[k]) * b.step;
+      transformer.Inverse(e);
+      for (int t = 0; t < n; ++t) b.decoded[b.Index(b.first + t, v, a)] = e[t];
+    }
+}
+
+void EncodeCoefficients(BinEncoder& enc, DctCoderState& ctx, std::span<const int64_t> q,
                         uint64_t count, uint64_t previous_count) {
   ctx.count[CountContext(previous_count)].Encode(enc, count);
-  for (uint64_t k = 0; k + 1 < count; ++k) ctx.level[Band(static_cast<int>(k))].Encode(enc, q[k]);
+  for (uint64_t k = 0; k + 1 < count; ++k)
+    ctx.level[DctBand(static_cast<int>(k))].Encode(enc, q[k]);
   if (count > 0) {
     const int64_t last = q[count - 1];
-    ctx.last_level[Band(static_cast<int>(count - 1))].Encode(
+    ctx.last_level[DctBand(static_cast<int>(count - 1))].Encode(
         enc, static_cast<uint64_t>(std::abs(last)) - 1);
     enc.EncodeBypass(last < 0 ? 1 : 0);
   }
 }
 
-uint64_t DecodeCoefficients(BinDecoder& dec, DctContexts& ctx, int n, uint64_t previous_count,
-                            int64_t* q) {
+uint64_t DecodeCoefficients(BinDecoder& dec, DctCoderState& ctx, int n, uint64_t previous_count,
+                            std::span<int64_t> q) {
   uint64_t count = ctx.count[CountContext(previous_count)].Decode(dec);
   if (count > static_cast<uint64_t>(n)) count = n;  // corrupt stream: stay in bounds
-  for (uint64_t k = 0; k + 1 < count; ++k) q[k] = ctx.level[Band(static_cast<int>(k))].Decode(dec);
+  for (uint64_t k = 0; k + 1 < count; ++k)
+    q[k] = ctx.level[DctBand(static_cast<int>(k))].Decode(dec);
   if (count > 0) {
     const uint64_t mag =
-        std::min<uint64_t>(ctx.last_level[Band(static_cast<int>(count - 1))].Decode(dec),
+        std::min<uint64_t>(ctx.last_level[DctBand(static_cast<int>(count - 1))].Decode(dec),
                            uint64_t{1} << 50) +
         1;
     q[count - 1] = dec.DecodeBypass() ? -static_cast<int64_t>(mag) : static_cast<int64_t>(mag);
   }
   return count;
+}
+
+// Walk over the frames of a temporal block: code(index, previous level of the same axis in this
+// frame) returns the level of one coordinate; decoded = previous frame's decoded + level * step.
+template <typename CodeLevel>
+void WalkTemporalBlock(const ResidualBlock& b, CodeLevel&& code_level) {
+  for (int32_t t = b.first; t < b.first + b.frames; ++t) {
+    int64_t previous[3] = {0, 0, 0};
+    for (int32_t v = 0; v < b.vertex_count; ++v)
+      for (int a = 0; a < 3; ++a) {
+        const size_t i = b.Index(t, v, a);
+        const double reference = t == 0 ? 0.0 : b.decoded[b.Index(t - 1, v, a)];
+        const int64_t q = code_level(i, reference, previous[a]);
+        previous[a] = q;
+        b.decoded[i] = reference + static_cast<double>(q) * b.step;
+      }
+  }
 }
 
 // Runs body(begin, end) over [0, count) in chunks of `chunk`, on several threads when the work
@@ -116,6 +114,48 @@ void ForChunks(int64_t count, int64_t chunk, int64_t values_per_item, int thread
 
 }  // namespace
 
+DctCoderState::DctCoderState()
+    : count(kCountContexts, UnsignedCoder(16, 1)),
+      level(kBands, SignedCoder(14, 0)),
+      last_level(kBands, UnsignedCoder(14, 0)) {}
+
+void EncodeDctBlock(BinEncoder& enc, DctCoderState& state, const ResidualBlock& b) {
+  const int n = b.frames;
+  TimeTransformer transformer(TimeTransform::kDct);
+  std::vector<double> c(n);
+  WalkDctBlock(b, [&](int32_t v, int a, uint64_t previous_count, std::vector<int64_t>& q) {
+    for (int t = 0; t < n; ++t) c[t] = b.target[b.Index(b.first + t, v, a)];
+    transformer.Forward(c);
+    uint64_t count = 0;
+    for (int k = 0; k < n; ++k) {
+      q[k] = DeadZoneQuantise(c[k], b.step, b.rounding);
+      if (q[k] != 0) count = k + 1;
+    }
+    EncodeCoefficients(enc, state, q, count, previous_count);
+    return count;
+  });
+}
+
+void DecodeDctBlock(BinDecoder& dec, DctCoderState& state, const ResidualBlock& b) {
+  WalkDctBlock(b, [&](int32_t, int, uint64_t previous_count, std::vector<int64_t>& q) {
+    return DecodeCoefficients(dec, state, b.frames, previous_count, q);
+  });
+}
+
+void EncodeTemporalBlock(BinEncoder& enc, TemporalCoderState& state, const ResidualBlock& b) {
+  WalkTemporalBlock(b, [&](size_t i, double reference, int64_t previous) {
+    const int64_t q = DeadZoneQuantise(b.target[i] - reference, b.step, b.rounding);
+    state.level[LevelContext(previous)].Encode(enc, q);
+    return q;
+  });
+}
+
+void DecodeTemporalBlock(BinDecoder& dec, TemporalCoderState& state, const ResidualBlock& b) {
+  WalkTemporalBlock(b, [&](size_t, double, int64_t previous) {
+    return state.level[LevelContext(previous)].Decode(dec);
+  });
+}
+
 int32_t ResidualBlockFrames(const ResidualCodingParams& p) {
   return p.mode == ResidualMode::kDct ? p.dct_block : kTemporalBlockFrames;
 }
@@ -127,13 +167,13 @@ struct ResidualState {
   int32_t vertex_count;
   ResidualCodingParams p;
   DctTables tables;
-  DctContexts dct;
-  TemporalContexts temporal;
+  DctCoderState dct;
+  TemporalCoderState temporal;
   std::vector<double> last;  // kTemporal: decoded residual of the previous frame
 };
 struct ResidualEncoder::State : ResidualState {
   using ResidualState::ResidualState;
-  ResidualBlock block;
+  ResidualLevels block;
 };
 struct ResidualDecoder::State : ResidualState {
   using ResidualState::ResidualState;
@@ -143,7 +183,7 @@ namespace {
 
 // e(t) = Σ_k q_k step basis_k(t) for every vector of a DCT block, then
 // reconstruction = float(prediction + e): the one reconstruction both sides use.
-void ReconstructDct(const ResidualBlock& block, const std::vector<double>& basis, double step,
+void ReconstructDct(const ResidualLevels& block, const std::vector<double>& basis, double step,
                     int32_t vertex_count, std::span<const double> prediction, std::span<float> out,
                     int threads) {
   const int n = block.frames;
@@ -169,7 +209,7 @@ void ReconstructDct(const ResidualBlock& block, const std::vector<double>& basis
 }
 
 // kTemporal: last += level * step and reconstruction = float(prediction + last), frame by frame.
-void ReconstructTemporal(const ResidualBlock& block, double step, std::vector<double>& last,
+void ReconstructTemporal(const ResidualLevels& block, double step, std::vector<double>& last,
                          std::span<const double> prediction, std::span<float> out, int threads) {
   const int64_t values = static_cast<int64_t>(last.size());
   ForChunks(values, kVectorsPerChunk * 8, block.frames, threads, [&](int64_t j0, int64_t j1) {
@@ -199,7 +239,7 @@ void ResidualEncoder::EncodeBlock(BinEncoder& enc, const Animation& anim, int32_
   const int64_t vectors = int64_t{n_vertices} * 3;
   if (p.mode == ResidualMode::kTemporal) {
     // Closed loop per value (independent of the contexts), then the context coding of the frame.
-    ResidualBlock& b = s.block;
+    ResidualLevels& b = s.block;
     b.frames = frames;
     b.levels.assign(static_cast<size_t>(frames) * vectors, 0);
     for (int32_t t = 0; t < frames; ++t) {
@@ -249,7 +289,7 @@ void ResidualEncoder::EncodeBlock(BinEncoder& enc, const Animation& anim, int32_
       levels.insert(levels.end(), q.begin(), q.begin() + count);
     }
   });
-  ResidualBlock& b = s.block;
+  ResidualLevels& b = s.block;
   b.frames = n;
   b.offset.assign(vectors + 1, 0);
   b.levels.clear();
@@ -270,7 +310,7 @@ ResidualDecoder::ResidualDecoder(int32_t vertex_count, const ResidualCodingParam
 }
 ResidualDecoder::~ResidualDecoder() = default;
 
-void ResidualDecoder::DecodeBlock(BinDecoder& dec, int32_t frames, ResidualBlock& b) {
+void ResidualDecoder::DecodeBlock(BinDecoder& dec, int32_t frames, ResidualLevels& b) {
   State& s = state_.front();
   const int64_t vectors = int64_t{s.vertex_count} * 3;
   b.frames = frames;
@@ -293,14 +333,14 @@ void ResidualDecoder::DecodeBlock(BinDecoder& dec, int32_t frames, ResidualBlock
   std::vector<int64_t> q(frames);
   uint64_t previous_count[3] = {0, 0, 0};
   for (int64_t i = 0; i < vectors; ++i) {
-    const uint64_t count = DecodeCoefficients(dec, s.dct, frames, previous_count[i % 3], q.data());
+    const uint64_t count = DecodeCoefficients(dec, s.dct, frames, previous_count[i % 3], q);
     previous_count[i % 3] = count;
     b.levels.insert(b.levels.end(), q.begin(), q.begin() + static_cast<int64_t>(count));
     b.offset[i + 1] = static_cast<uint32_t>(b.levels.size());
   }
 }
 
-void ResidualDecoder::Reconstruct(const ResidualBlock& b, std::span<const double> prediction,
+void ResidualDecoder::Reconstruct(const ResidualLevels& b, std::span<const double> prediction,
                                   std::span<float> reconstruction, int threads) {
   State& s = state_.front();
   if (s.p.mode == ResidualMode::kTemporal)
@@ -312,6 +352,12 @@ void ResidualDecoder::Reconstruct(const ResidualBlock& b, std::span<const double
 
 void ReconstructWithoutResiduals(std::span<const double> prediction, std::span<float> out) {
   for (size_t i = 0; i < prediction.size(); ++i) out[i] = static_cast<float>(prediction[i]);
+}
+
+void ReconstructWithResiduals(std::span<const double> prediction, std::span<const double> decoded,
+                              std::span<float> out) {
+  for (size_t i = 0; i < prediction.size(); ++i)
+    out[i] = static_cast<float>(prediction[i] + decoded[i]);
 }
 
 void EncodeResiduals(BinEncoder& enc, const Animation& anim, int32_t first, int32_t frames,
@@ -331,7 +377,7 @@ void DecodeResiduals(BinDecoder& dec, int32_t n_vertices, int32_t frames,
                      std::span<const double> prediction, const ResidualCodingParams& p,
                      std::span<float> reconstruction) {
   ResidualDecoder decoder(n_vertices, p);
-  ResidualBlock block;
+  ResidualLevels block;
   const size_t frame_size = static_cast<size_t>(n_vertices) * 3;
   for (int32_t b0 = 0; b0 < frames; b0 += ResidualBlockFrames(p)) {
     const int32_t n = std::min(ResidualBlockFrames(p), frames - b0);

@@ -1,11 +1,15 @@
 // Residual coding (docs/DESIGN.md 4.5): the difference between the original positions and the
-// skinning prediction, transformed along time (DCT over blocks of frames) or predicted from the
-// previous decoded frame, dead-zone quantised, and context coded.
+// skinning prediction. This file holds the two coders of format version 1, usable per block
+// (ResidualBlock) by the format-2 segment coder (residuals/residual_segment.h) too:
+//   DCT       DCT-II along time over blocks of frames, dead-zone quantised, coefficients coded
+//             per vertex and axis (count of the last non-zero, then the levels by band);
+//   temporal  closed-loop previous-frame (DPCM) prediction, dead-zone quantised.
 //
-// A segment is coded block by block (ResidualBlockFrames frames each, the last one shorter), so
-// that the encoder and the decoder hold one block of frames at a time: the quantisation and the
-// reconstruction of a block are independent per vertex and axis (spread over threads), only the
-// context coding is sequential. The stream is the same as coding the whole segment in one walk.
+// A format-1 segment is coded block by block (ResidualBlockFrames frames each, the last one
+// shorter) over one entropy coder, so that the encoder and the decoder hold one block of frames
+// at a time: the quantisation and the reconstruction of a block are independent per vertex and
+// axis (spread over threads), only the context coding is sequential (ResidualEncoder,
+// ResidualDecoder). The stream is the same as coding the whole segment in one walk.
 #pragma once
 
 #include <cstdint>
@@ -16,6 +20,7 @@
 #include "entropy/cabac.h"
 #include "famc/animation.h"
 #include "famc/options.h"
+#include "residuals/residual_block.h"
 
 namespace famc {
 
@@ -28,20 +33,44 @@ struct ResidualCodingParams {
   double rounding = 0.3;
 };
 
-// Frames per block: the DCT block length, or a fixed small count for kTemporal.
+// Adaptive state of the DCT coder, carried from block to block of a segment.
+struct DctCoderState {
+  DctCoderState();
+  std::vector<UnsignedCoder> count;
+  std::vector<SignedCoder> level;
+  std::vector<UnsignedCoder> last_level;
+};
+// Adaptive state of the temporal coder.
+struct TemporalCoderState {
+  std::vector<SignedCoder> level = std::vector<SignedCoder>(3, SignedCoder(14, 0));
+};
+
+// Format 2, one block (vertices in index order, DCT of length block.frames).
+void EncodeDctBlock(BinEncoder& encoder, DctCoderState& state, const ResidualBlock& block);
+void DecodeDctBlock(BinDecoder& decoder, DctCoderState& state, const ResidualBlock& block);
+// Format 2, one block of frames, each predicted from the previous frame's decoded residual (zeros
+// before the segment's first frame).
+void EncodeTemporalBlock(BinEncoder& encoder, TemporalCoderState& state,
+                         const ResidualBlock& block);
+void DecodeTemporalBlock(BinDecoder& decoder, TemporalCoderState& state,
+                         const ResidualBlock& block);
+
+// Format 1: frames per block, the DCT block length, or a fixed small count for kTemporal.
+// params.mode must be kDct or kTemporal.
 int32_t ResidualBlockFrames(const ResidualCodingParams& params);
 
-// The quantised residuals of one block of `frames` frames over V vertices. kDct: vector
+// Format 1: the quantised residuals of one block of `frames` frames over V vertices. kDct: vector
 // i = v * 3 + axis has the levels levels[offset[i] .. offset[i + 1]) of its first DCT
 // coefficients (up to the last non-zero one). kTemporal: levels[(t * V + v) * 3 + axis].
-struct ResidualBlock {
+struct ResidualLevels {
   int32_t frames = 0;
   std::vector<uint32_t> offset;
   std::vector<int64_t> levels;
 };
 
-// Context state and closed-loop state of one segment's residual coding; blocks are coded in
-// order. Not thread-safe (one per segment); the `threads` arguments only spread independent work.
+// Format 1: context state and closed-loop state of one segment's residual coding; blocks are
+// coded in order. Not thread-safe (one per segment); the `threads` arguments only spread
+// independent work.
 class ResidualEncoder {
  public:
   ResidualEncoder(int32_t vertex_count, const ResidualCodingParams& params);
@@ -64,11 +93,11 @@ class ResidualDecoder {
   ResidualDecoder(int32_t vertex_count, const ResidualCodingParams& params);
   ~ResidualDecoder();
   // Entropy decoding of the next block (sequential). Check decoder.failed() afterwards.
-  void DecodeBlock(BinDecoder& decoder, int32_t frames, ResidualBlock& block);
+  void DecodeBlock(BinDecoder& decoder, int32_t frames, ResidualLevels& block);
   // reconstruction = float(prediction + residual) for a block from DecodeBlock, in block order
   // (kTemporal carries the decoded residual from one block to the next). May run concurrently
   // with DecodeBlock of the next block.
-  void Reconstruct(const ResidualBlock& block, std::span<const double> prediction,
+  void Reconstruct(const ResidualLevels& block, std::span<const double> prediction,
                    std::span<float> reconstruction, int threads);
 
  private:
@@ -76,8 +105,8 @@ class ResidualDecoder {
   std::vector<State> state_;
 };
 
-// A whole segment: frames [first, first + frames) of `animation`, blocks in order; each block's
-// quantisation and reconstruction spread over `threads` (the bytes do not depend on it).
+// Format 1, a whole segment: frames [first, first + frames) of `animation`, blocks in order; each
+// block's quantisation and reconstruction spread over `threads` (the bytes do not depend on it).
 void EncodeResiduals(BinEncoder& encoder, const Animation& animation, int32_t first, int32_t frames,
                      std::span<const double> prediction, const ResidualCodingParams& params,
                      std::span<float> reconstruction, int threads = 1);
@@ -89,5 +118,8 @@ void DecodeResiduals(BinDecoder& decoder, int32_t vertex_count, int32_t frames,
 // Writes float(prediction) into reconstruction (the qr == 0 case: no residuals).
 void ReconstructWithoutResiduals(std::span<const double> prediction,
                                  std::span<float> reconstruction);
+// reconstruction = float(prediction + decoded).
+void ReconstructWithResiduals(std::span<const double> prediction, std::span<const double> decoded,
+                              std::span<float> reconstruction);
 
 }  // namespace famc

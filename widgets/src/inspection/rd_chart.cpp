@@ -59,6 +59,7 @@ RdSweepOptions SmallSweep(const EncoderOptions& base, int32_t vertex_count) {
   sweep.qr_values.erase(std::unique(sweep.qr_values.begin(), sweep.qr_values.end()),
                         sweep.qr_values.end());
   sweep.qt_offsets = {base.qr > 0 ? base.qt - base.qr : 2};
+  sweep.search = RdSearch::kGrid;
   sweep.qw_values = {base.qw};
   sweep.measure_sted = true;
   return sweep;
