@@ -120,7 +120,10 @@ Status PinSweptOptions(const std::vector<std::string>& keys, RdSweepOptions& swe
     if (key == "qt")
       return InvalidArgumentError(
           "qt is swept (qt = qr + an offset): set qw, qr or the cluster count instead");
-    if (key == "qw") sweep.qw_values = {sweep.base.qw};
+    if (key == "qw") {  // the grid's qw values, and the joint search's qw bounds
+      sweep.qw_values = {sweep.base.qw};
+      sweep.qw_min = sweep.qw_max = sweep.base.qw;
+    }
     if (key == "qr") sweep.qr_values = {sweep.base.qr};
     if (key == "target_clusters") sweep.cluster_counts = {sweep.base.target_clusters};
   }

@@ -54,9 +54,10 @@ StatusOr<EncoderOptions> ReadParamsFile(const std::string& path);
 // compare --a/--b`; KEY a key or a flag).
 std::vector<std::string> KeysSetExplicitly(const EncoderFlags& flags, std::string_view spec = {});
 // An RD sweep varies qt, qw, qr and the cluster count. Each of `keys` among them fixes its
-// dimension at `sweep.base`'s value: qw -> qw_values, qr -> qr_values (the sweep adds qr = 0,
-// no residuals, as always), target_clusters -> cluster_counts. qt cannot be fixed (the sweep
-// derives it from qr): InvalidArgument naming it.
+// dimension at `sweep.base`'s value: qw -> qw_values (RdSearch::kGrid) and qw_min = qw_max
+// (kJoint), qr -> qr_values (the sweep adds qr = 0, no residuals, as always), target_clusters ->
+// cluster_counts. qt cannot be fixed (the grid derives it from qr, the joint search descends
+// over it): InvalidArgument naming it.
 Status PinSweptOptions(const std::vector<std::string>& keys, RdSweepOptions& sweep);
 
 }  // namespace famc::cli
