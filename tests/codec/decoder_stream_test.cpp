@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <string>
 #include <vector>
 
 #include "famc/decoder.h"
@@ -69,6 +70,45 @@ TEST(DecodeToSink, DeliversTheFramesOfDecodeInOrderKeyFrameFirst) {
         EXPECT_TRUE(SameFloats(streamed->positions, full->animation.positions))
             << "segment " << segment << ", qr " << qr;
       }
+}
+
+// Format 2: every residual mode, with trajectory coding and barycentre removal, decodes block by
+// block: DecodeToSink hands over at most one block of frames at a time, and its frames, Decode's
+// (with any thread count) and the encoder's reconstruction are the same floats.
+TEST(DecodeToSink, EveryResidualModeStreamsTheEncodersFramesBlockByBlock) {
+  const Animation a = testing::WavySheet(12, 30);
+  constexpr int32_t kBlock = 4;
+  for (int m = 0; m <= static_cast<int>(ResidualMode::kAuto); ++m)
+    for (int32_t segment : {0, 11}) {
+      const auto mode = static_cast<ResidualMode>(m);
+      SCOPED_TRACE(std::string(ResidualModeName(mode)) + ", segment " + std::to_string(segment));
+      EncoderOptions o;
+      o.target_clusters = 6;
+      o.segment_frames = segment;
+      o.residual_mode = mode;
+      o.dct_block = kBlock;
+      o.transform_ld = m % 2 == 0;
+      o.barycentre_removal = m % 3 == 0;
+      auto enc = EncodeAnimation(a, o);
+      ASSERT_TRUE(enc.ok()) << enc.status().ToString();
+      auto streamed = DecodeCollecting(enc->bytes);
+      ASSERT_TRUE(streamed.ok()) << streamed.status().ToString();
+      EXPECT_TRUE(SameFloats(streamed->positions, enc->reconstruction.positions));
+      for (size_t i = 1; i < streamed->firsts.size(); ++i) {
+        const int32_t next = i + 1 < streamed->firsts.size() ? streamed->firsts[i + 1] : 30;
+        EXPECT_LE(next - streamed->firsts[i], kBlock);
+      }
+      for (int threads : {1, 3}) {
+        DecoderOptions d;
+        d.threads = threads;
+        auto full = Decode(enc->bytes, d);
+        ASSERT_TRUE(full.ok()) << full.status().ToString();
+        EXPECT_TRUE(SameFloats(full->animation.positions, enc->reconstruction.positions))
+            << "threads " << threads;
+        EXPECT_EQ(full->residual_blocks, enc->stats.residual_blocks) << "threads " << threads;
+        EXPECT_EQ(full->transform_blocks, enc->stats.transform_blocks) << "threads " << threads;
+      }
+    }
 }
 
 TEST(DecodeToSink, HandsOverAtMostOneBlockAtATime) {

@@ -8,6 +8,8 @@
 #include <cstring>
 #include <filesystem>
 #include <functional>
+#include <span>
+#include <vector>
 
 #include "famc/decoder.h"
 #include "famc/encoder.h"
@@ -75,6 +77,17 @@ TEST_P(GoldenStream, DecodesToTheCommittedFrames) {
   const auto& pos = dec->animation.positions;
   ASSERT_EQ(ref->size(), kPc2Header + pos.size() * sizeof(float));
   EXPECT_EQ(0, std::memcmp(ref->data() + kPc2Header, pos.data(), pos.size() * sizeof(float)));
+  // The block-wise decoder (DecodeToSink, one thread) gives the same floats.
+  std::vector<float> streamed;
+  DecoderOptions one_thread;
+  one_thread.threads = 1;
+  auto sunk = DecodeToSink(*bytes, one_thread, [&](int32_t, std::span<const float> block) {
+    streamed.insert(streamed.end(), block.begin(), block.end());
+    return Status::Ok();
+  });
+  ASSERT_TRUE(sunk.ok()) << sunk.status().ToString();
+  ASSERT_EQ(streamed.size(), pos.size());
+  EXPECT_EQ(0, std::memcmp(streamed.data(), pos.data(), pos.size() * sizeof(float)));
 }
 
 void AllTools(EncoderOptions& o) {
