@@ -70,6 +70,35 @@ TEST_F(StreamPartsTest, CpuReconstructionReproducesDecoder) {
   }
 }
 
+// Format 2 with barycentre removal (the transforms apply around each frame's barycentre) and
+// trajectory coding, in the original mode (weights that do not sum to one) and the improved one.
+TEST(StreamPartsFormat2, CpuReconstructionReproducesDecoderWithBarycentreRemoval) {
+  for (const bool improved : {false, true}) {
+    EncoderOptions o = improved ? EncoderOptions{} : EncoderOptions::Original();
+    o.barycentre_removal = true;
+    o.transform_ld = true;
+    o.residual_mode = ResidualMode::kAuto;
+    const std::vector<uint8_t> bytes = testing::EncodeFile(testing::SampleInput(), o);
+    ASSERT_FALSE(bytes.empty());
+    auto parts = DecodeParts(bytes);
+    auto decoded = Decode(bytes);
+    ASSERT_TRUE(parts.ok()) << parts.status().ToString();
+    ASSERT_TRUE(decoded.ok()) << decoded.status().ToString();
+    ASSERT_FALSE(decoded->barycentres.empty());
+    const Animation& a = decoded->animation;
+    const double tolerance = 1e-5 * BoundingBoxDiagonal(a);
+    std::vector<float> frame(static_cast<size_t>(a.vertex_count) * 3);
+    std::vector<double> scratch;
+    for (int32_t f = 0; f < a.frame_count; ++f) {
+      ASSERT_TRUE(ReconstructFrameOnCpu(*parts, f, frame, scratch).ok());
+      double worst = 0;
+      for (size_t i = 0; i < frame.size(); ++i)
+        worst = std::max(worst, std::abs(double{frame[i]} - a.frame(f)[i]));
+      EXPECT_LE(worst, tolerance) << (improved ? "improved" : "original") << ", frame " << f;
+    }
+  }
+}
+
 TEST_F(StreamPartsTest, CpuReconstructionRejectsBadArguments) {
   auto parts = DecodeParts(bytes_);
   ASSERT_TRUE(parts.ok());

@@ -102,6 +102,9 @@ struct DecodedAnimation {
   StreamInfo info;
   ResidualBlockCounts residual_blocks{};   // version 2; all 0 for version 1 or qr == 0
   ResidualBlockCounts transform_blocks{};  // version 2 with transform_ld; else all 0
+  // Version 2 with barycentre removal: the decoded barycentre ĝ_f of every frame (F x 3; ĝ_0 the
+  // key frame's mean), around which the transforms apply (y = A (x - ĝ_0) + ĝ_f); else empty.
+  std::vector<double> barycentres;
 };
 
 // The decoder's former name for Limits (famc/limits.h); kept so that older code compiles.

@@ -75,11 +75,10 @@ struct DecodeSetup {
   std::vector<float> key_frame;
   ClusterGeometry geometry;
   SkinningPredictor predictor;
-  // Format 2: the LD tools (an LD-ordered residual mode), the trajectory tools (transform_ld) and
-  // the decoded barycentres (barycentre removal, F x 3).
+  // Format 2: the LD tools (an LD-ordered residual mode) and the trajectory tools (transform_ld);
+  // the decoded barycentres are out.barycentres.
   std::optional<ResidualTools> residual_tools;
   std::optional<TrajectoryTools> trajectory_tools;
-  std::vector<double> barycentres;
 };
 
 StatusOr<std::unique_ptr<DecodeSetup>> Prepare(std::span<const uint8_t> bytes,
@@ -120,9 +119,9 @@ StatusOr<std::unique_ptr<DecodeSetup>> Prepare(std::span<const uint8_t> bytes,
     FAMC_ASSIGN_OR_RETURN(const auto cent_bytes, RequireChunk(p.container, kTagBarycentres));
     const std::vector<double> g0 = FrameBarycentres(key.positions, n_vertices, 1);
     if (!DecodeBarycentres(cent_bytes, g0.data(), h.frame_count, h.transform_step() / 4,
-                           setup->barycentres))
+                           out.barycentres))
       return CorruptDataError("chunk CENT: entropy-coded barycentres are corrupt");
-    centred_key = CentredPositions(key.positions, n_vertices, 1, setup->barycentres);
+    centred_key = CentredPositions(key.positions, n_vertices, 1, out.barycentres);
   }
   const std::span<const float> fit_key =
       h.barycentre_removal ? std::span<const float>(centred_key) : key.positions;
@@ -169,7 +168,7 @@ Status DecodeSegments(DecodeSetup& setup, const DecoderOptions& options,
       static_cast<double>(options.limits.max_transforms_per_byte),
       setup.residual_tools ? &*setup.residual_tools : nullptr,
       setup.trajectory_tools ? &*setup.trajectory_tools : nullptr,
-      setup.barycentres};
+      setup.out.barycentres};
   const int32_t segments = h.segment_count();
   const size_t frame_size = static_cast<size_t>(h.vertex_count) * 3;
   std::vector<float>& positions = setup.out.animation.positions;

@@ -44,6 +44,35 @@ void StoreResiduals(const Animation& anim, int32_t first, int32_t frames,
     parts.residuals[offset + i] = static_cast<float>(anim.positions[offset + i] - prediction[i]);
 }
 
+// Barycentre removal (format 2): the decoder applies A = [L | t] around the barycentres,
+// y = L (x - ĝ_0) + t + ĝ_f. The parts hold the same map on the key frame itself,
+// [L | t - L ĝ_0 + ĝ_f], rounded to the stored floats, and residuals against the prediction from
+// those (a weight sum other than 1 scales ĝ_f too), so that prediction + residual is the decoded
+// frame up to float rounding.
+void StoreCentredBlock(const DecodedAnimation& partial, int32_t first, int32_t frames,
+                       std::span<const Affine> transforms, DecodedParts& parts) {
+  const int32_t k_count = parts.cluster_count;
+  const std::vector<double>& g = partial.barycentres;
+  std::vector<Affine> moved(transforms.size());
+  float stored[kTransformFloats];
+  for (int32_t f = 0; f < frames; ++f)
+    for (int32_t c = 0; c < k_count; ++c) {
+      const size_t i = static_cast<size_t>(f) * k_count + c;
+      Affine a = transforms[i];
+      for (int r = 0; r < 3; ++r) {
+        const double l_g0 = (a.l[r * 3] * g[0] + a.l[r * 3 + 1] * g[1]) + a.l[r * 3 + 2] * g[2];
+        a.t[r] = a.t[r] - l_g0 + g[static_cast<size_t>(first + f) * 3 + r];
+      }
+      StoreTransform(a, stored);
+      moved[i] = LoadTransform(stored);
+    }
+  StoreTransforms(moved, first, parts);
+  std::vector<double> prediction(static_cast<size_t>(frames) * parts.vertex_count * 3);
+  PredictFrames(partial.animation.frame(0), partial.weights, moved, k_count, frames, prediction,
+                1);
+  StoreResiduals(partial.animation, first, frames, prediction, parts);
+}
+
 void AllocateParts(const DecodedAnimation& partial, DecodedParts& parts) {
   parts.vertex_count = partial.animation.vertex_count;
   parts.frame_count = partial.animation.frame_count;
@@ -63,6 +92,10 @@ StatusOr<DecodedParts> DecodePartsUnguarded(std::span<const uint8_t> bytes,
     if (!allocated) {
       AllocateParts(partial, parts);
       allocated = true;
+    }
+    if (!partial.barycentres.empty()) {
+      StoreCentredBlock(partial, first, frames, transforms, parts);
+      return;
     }
     StoreTransforms(transforms, first, parts);
     StoreResiduals(partial.animation, first, frames, prediction, parts);
