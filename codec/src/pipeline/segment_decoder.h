@@ -36,7 +36,7 @@ struct SegmentDecodeModel {
   const ContainerView& container;
   const ClusterGeometry& geometry;
   const SkinningPredictor& predictor;  // over the fitted key frame (centred: barycentre removal)
-  double max_transforms_per_byte;      // Limits::max_transforms_per_byte
+  int64_t max_transforms_per_byte;     // Limits::max_transforms_per_byte
   // Format 2: the LD tools when the stream's residual mode may use them (else null, and a block
   // in an LD-ordered mode is an error), the trajectory tools when header.transform_ld, and the
   // decoded barycentres (F x 3) when header.barycentre_removal (else empty).
