@@ -58,7 +58,7 @@ constexpr OptionRow kOptionRows[] = {
      FirstStage::kTransforms},
     {"neighbour_contexts", [](EncoderOptions& o) { o.neighbour_contexts = false; },
      FirstStage::kResiduals},
-        {"improvements.virtual_edges", [](EncoderOptions& o) { o.improvements.virtual_edges ^= true; },
+    {"improvements.virtual_edges", [](EncoderOptions& o) { o.improvements.virtual_edges ^= true; },
      FirstStage::kSegmentation},
     {"improvements.neighbour_inclusion",
      [](EncoderOptions& o) { o.improvements.neighbour_inclusion ^= true; },
