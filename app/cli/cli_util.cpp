@@ -179,7 +179,17 @@ std::string StreamInfoText(const StreamInfo& i) {
                 (unsigned long long)b.virtual_edges, pct(b.virtual_edges),
                 (unsigned long long)b.transforms, pct(b.transforms), (unsigned long long)b.weights,
                 pct(b.weights), (unsigned long long)b.residuals, pct(b.residuals));
-  return buf;
+  std::string text = buf;
+  if (i.version >= 2) {  // the format-2 tools, after the residual mode's line
+    auto on = [](bool b) { return b ? "on" : "off"; };
+    std::snprintf(buf, sizeof buf,
+                  "format 2     ld layers %d (%s weights), neighbour contexts %s, "
+                  "trajectories %s, barycentre removal %s\n",
+                  i.ld_layers, kLdWeightsChoices[static_cast<int>(i.ld_weights)].name,
+                  on(i.neighbour_contexts), on(i.transform_ld), on(i.barycentre_removal));
+    text.insert(text.find("improvements "), buf);
+  }
+  return text;
 }
 
 }  // namespace famc::cli

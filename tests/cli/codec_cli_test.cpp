@@ -185,6 +185,25 @@ TEST_F(CodecCli, InfoOnAStreamPrintsItsHeader) {
   EXPECT_EQ(j["bytes_per_chunk"]["residuals"], 0);
 }
 
+TEST_F(CodecCli, InfoNamesTheFormatAndItsTools) {
+  const fs::path dct = dir_ / "dct.famc", ld = dir_ / "ld.famc";
+  const std::string common = " --clusters 8 --qr 6 -q";
+  ASSERT_EQ(RunCombined("encode " + sample_ + " -o " + dct.string() + common).exit_code, 0);
+  ASSERT_EQ(RunCombined("encode " + sample_ + " -o " + ld.string() + common +
+                        " --residual-mode ld --barycentre-removal on")
+                .exit_code,
+            0);
+  const auto v1 = RunCombined("info " + dct.string());
+  ASSERT_EQ(v1.exit_code, 0) << v1.out;
+  EXPECT_NE(v1.out.find("famc version 1"), std::string::npos) << v1.out;
+  EXPECT_EQ(v1.out.find("format 2"), std::string::npos) << v1.out;
+  const auto v2 = RunCombined("info " + ld.string());
+  ASSERT_EQ(v2.exit_code, 0) << v2.out;
+  EXPECT_NE(v2.out.find("famc version 2"), std::string::npos) << v2.out;
+  EXPECT_NE(v2.out.find("barycentre removal on"), std::string::npos) << v2.out;
+  EXPECT_NE(v2.out.find("ld layers 8"), std::string::npos) << v2.out;
+}
+
 TEST_F(CodecCli, RejectsTruncatedStream) {
   const fs::path stream = dir_ / "s.famc";
   ASSERT_EQ(

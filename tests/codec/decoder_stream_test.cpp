@@ -88,7 +88,8 @@ TEST(DecodeToSink, EveryResidualModeStreamsTheEncodersFramesBlockByBlock) {
       o.residual_mode = mode;
       o.dct_block = kBlock;
       o.transform_ld = m % 2 == 0;
-      o.barycentre_removal = m % 3 == 0;
+      // (temporal without a format-2 tool would be a format-1 stream)
+      o.barycentre_removal = m % 3 == 0 || mode == ResidualMode::kTemporal;
       auto enc = EncodeAnimation(a, o);
       ASSERT_TRUE(enc.ok()) << enc.status().ToString();
       auto streamed = DecodeCollecting(enc->bytes);

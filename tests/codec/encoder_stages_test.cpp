@@ -58,6 +58,46 @@ TEST(EncoderStageKeys, EachImprovementLandsInTheStageThatUsesIt) {
   EXPECT_EQ(MakeResidualsKey(o), MakeResidualsKey(base));
 }
 
+TEST(EncoderStageKeys, StreamsWithoutAFormat2ToolAreFormat1) {
+  EncoderOptions o;
+  EXPECT_EQ(StreamFormatFor(o), 1) << "the defaults (DCT residuals) need nothing of format 2";
+  o.residual_mode = ResidualMode::kTemporal;
+  EXPECT_EQ(StreamFormatFor(o), 1);
+  for (ResidualMode mode : {ResidualMode::kLift, ResidualMode::kLd, ResidualMode::kDctLd,
+                            ResidualMode::kLiftLd, ResidualMode::kAuto}) {
+    o.residual_mode = mode;
+    EXPECT_EQ(StreamFormatFor(o), 2) << ResidualModeName(mode);
+  }
+  o = EncoderOptions{};
+  o.transform_ld = true;
+  EXPECT_EQ(StreamFormatFor(o), 2);
+  o = EncoderOptions{};
+  o.barycentre_removal = true;
+  EXPECT_EQ(StreamFormatFor(o), 2);
+}
+
+TEST(EncoderStageKeys, Format2FieldsDoNotChangeAFormat1ResidualKey) {
+  const EncoderOptions base;
+  EncoderOptions o = base;
+  o.ld_layers = 3;
+  o.ld_weights = LdWeights::kUniform;
+  o.neighbour_contexts = !base.neighbour_contexts;
+  EXPECT_EQ(MakeResidualsKey(o), MakeResidualsKey(base));
+  o.residual_mode = ResidualMode::kLd;
+  EncoderOptions ld = base;
+  ld.residual_mode = ResidualMode::kLd;
+  EXPECT_NE(MakeResidualsKey(o), MakeResidualsKey(ld));
+}
+
+TEST(EncoderStages, DefaultOptionsWriteAFormat1StreamThatDecodesToTheReconstruction) {
+  auto enc = EncodeAnimation(testing::WavySheet(), FastOptions());
+  ASSERT_TRUE(enc.ok()) << enc.status().ToString();
+  auto dec = Decode(enc->bytes);
+  ASSERT_TRUE(dec.ok()) << dec.status().ToString();
+  EXPECT_EQ(dec->info.version, 1);
+  EXPECT_EQ(dec->animation.positions, enc->reconstruction.positions);
+}
+
 TEST(EncoderStages, TheHeaderRecordsTheOptionsTheStagesUsed) {
   EncoderOptions o = FastOptions();
   o.qt = 9;

@@ -90,6 +90,20 @@ TEST_P(GoldenStream, DecodesToTheCommittedFrames) {
   EXPECT_EQ(0, std::memcmp(streamed.data(), pos.data(), pos.size() * sizeof(float)));
 }
 
+// Each case's options still make the encoder write that case's version: version 1 whenever the
+// options need nothing of version 2 (it decodes several times faster).
+TEST_P(GoldenStream, TheEncoderWritesTheCaseInItsVersion) {
+  const GoldenCase& g = GetParam();
+  auto enc = EncodeAnimation(GoldenInput(g), GoldenOptions(g));
+  ASSERT_TRUE(enc.ok()) << enc.status().ToString();
+  auto info = ProbeStream(enc->bytes);
+  ASSERT_TRUE(info.ok()) << info.status().ToString();
+  EXPECT_EQ(info->version, g.version);
+  auto dec = Decode(enc->bytes);
+  ASSERT_TRUE(dec.ok()) << dec.status().ToString();
+  EXPECT_EQ(dec->animation.positions, enc->reconstruction.positions);
+}
+
 void AllTools(EncoderOptions& o) {
   o.residual_mode = ResidualMode::kAuto;
   o.transform_ld = true;

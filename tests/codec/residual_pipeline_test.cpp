@@ -49,7 +49,8 @@ TEST(ResidualPipeline, EveryResidualModeRoundTripsBitForBitInBothModes) {
       auto dec = Decode(enc->bytes);
       ASSERT_TRUE(dec.ok()) << ResidualModeName(mode) << ": " << dec.status().ToString();
       ExpectBitExact(*enc, *dec);
-      EXPECT_EQ(dec->info.version, kFormatVersion);
+      const bool format1 = mode == ResidualMode::kDct || mode == ResidualMode::kTemporal;
+      EXPECT_EQ(dec->info.version, format1 ? 1 : 2) << ResidualModeName(mode);
       EXPECT_EQ(dec->info.residual_mode, mode);
       EXPECT_EQ(dec->residual_blocks, enc->stats.residual_blocks) << ResidualModeName(mode);
       EXPECT_EQ(Sum(dec->residual_blocks), 3) << "19 coded frames in blocks of 8";

@@ -38,7 +38,9 @@
 
 namespace famc {
 
-// The .famc format this library writes; it decodes every version from 1 to this one.
+// The newest .famc format version; the library decodes every version from 1 to this one. It
+// writes version 1 unless the options choose a format-2 tool (a residual mode other than DCT and
+// temporal, transform_ld or barycentre_removal): version 1 decodes several times faster.
 inline constexpr uint16_t kFormatVersion = 2;
 
 // Bytes of the stream by what they code (container overhead counted under `header`).

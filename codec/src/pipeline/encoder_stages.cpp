@@ -213,9 +213,23 @@ StatusOr<WeightsStage> RunWeightsStage(const Animation& anim, const KeyFrameStag
   return out;
 }
 
+uint16_t StreamFormatFor(const EncoderOptions& o) {
+  const bool format1_mode =
+      o.residual_mode == ResidualMode::kDct || o.residual_mode == ResidualMode::kTemporal;
+  return format1_mode && !o.transform_ld && !o.barycentre_removal ? 1 : 2;
+}
+
 ResidualsKey MakeResidualsKey(const EncoderOptions& o) {
-  return {o.qr,        o.residual_mode, o.dct_block, o.ld_layers,
-          o.ld_weights, o.neighbour_contexts};
+  ResidualsKey key{o.qr, o.residual_mode, o.dct_block, o.ld_layers, o.ld_weights,
+                   o.neighbour_contexts};
+  key.format_version = StreamFormatFor(o);
+  if (key.format_version == 1) {  // the format-2 fields do not change a format-1 stream
+    const ResidualsKey format1{};
+    key.ld_layers = format1.ld_layers;
+    key.ld_weights = format1.ld_weights;
+    key.neighbour_contexts = format1.neighbour_contexts;
+  }
+  return key;
 }
 
 bool ResidualsNeedTools(const ResidualsKey& key) {
@@ -256,6 +270,13 @@ StatusOr<ResidualsStage> RunResidualsStage(const Animation& anim, const KeyFrame
     const std::span<float> reconstruction(out.reconstruction.data() + offset, count);
     if (key.qr == 0) {
       ReconstructWithoutResiduals(prediction, reconstruction);
+    } else if (key.format_version == 1) {
+      const ResidualCodingParams params{rp.step, key.mode, key.dct_block};
+      BinEncoder enc;
+      EncodeResiduals(enc, anim, seg.first, seg.frames, prediction, params, reconstruction,
+                      context.threads);
+      out.payloads.push_back(SegmentPayload(seg.index, enc.Finish()));
+      out.blocks[static_cast<int>(key.mode)] += (seg.frames + key.dct_block - 1) / key.dct_block;
     } else {
       target.resize(count);
       const float* original = anim.positions.data() + static_cast<size_t>(seg.first) * frame_floats;
@@ -327,7 +348,8 @@ StatusOr<ContainerStage> RunContainerStage(const Animation& anim, const EncoderK
     if (keys.residuals.qr > 0) chunks.emplace_back(kTagResiduals, stages.residuals.payloads[s]);
   }
   ContainerStage out;
-  out.bytes = WriteContainer(kFormatVersion, SerializeHeader(header, kFormatVersion), chunks);
+  const uint16_t version = keys.residuals.format_version;
+  out.bytes = WriteContainer(version, SerializeHeader(header, version), chunks);
   FAMC_ASSIGN_OR_RETURN(const ContainerView view, ParseContainer(out.bytes, kFormatVersion));
   out.chunk_bytes = MakeStreamInfo(header, view, out.bytes.size()).chunk_bytes;
   return out;

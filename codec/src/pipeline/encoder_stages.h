@@ -132,6 +132,9 @@ struct ResidualsKey {
   int32_t ld_layers = 1;
   LdWeights ld_weights = LdWeights::kUniform;
   bool neighbour_contexts = true;
+  // The stream's format version (StreamFormatFor): 1 codes each segment with the format-1 coder
+  // (residual_coder.h, EncodeResiduals), 2 with the block coder of residual_segment.h.
+  uint16_t format_version = 1;
   bool operator==(const ResidualsKey&) const = default;
 };
 struct ResidualsStage {
@@ -140,6 +143,12 @@ struct ResidualsStage {
   ResidualBlockCounts blocks{};                // residual blocks coded per mode
 };
 ResidualsKey MakeResidualsKey(const EncoderOptions& options);
+// The oldest format version that can hold a stream of `options`: 1 unless a format-2 tool is
+// chosen (a residual mode other than kDct and kTemporal, transform_ld or barycentre_removal).
+// Format 1 decodes several times faster (its DCT levels are decoded in one pass per segment
+// beside the transforms), so streams that need nothing of format 2 stay in format 1;
+// ld_layers, ld_weights and neighbour_contexts then have no effect.
+uint16_t StreamFormatFor(const EncoderOptions& options);
 // The layered decomposition and LD weights of the residual modes (residual_segment.h), built
 // from the decoded key frame; Encoder caches them under this key with the key frame.
 struct ResidualToolsKey {

@@ -191,7 +191,8 @@ constexpr OptionSpec kTable[] = {
     {.key = "neighbour_contexts",
      .flag = "neighbour-contexts",
      .label = "Neighbour contexts",
-     .help = "residual context models from the decoded LD neighbours' levels and the layer",
+     .help = "residual context models from the decoded LD neighbours' levels and the layer "
+             "(format-2 streams: residual modes other than dct and temporal)",
      .section = kResiduals,
      .kind = K::kBool,
      .example = "off",

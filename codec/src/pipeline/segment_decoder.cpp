@@ -154,7 +154,11 @@ Status DecodeSegment(const SegmentDecodeModel& model, int32_t s, const BlockTarg
   }
   if (model.container.version >= 2)
     return DecodeSegmentV2(model, s, trns, resi, target, threads, progress, counts);
-  // Format 1 (kDct or kTemporal, no format-2 tool).
+  // Format 1 (kDct or kTemporal, no format-2 tool). Its blocks are counted as the encoder
+  // counts them: dct_block frames each, for both modes.
+  if (with_residuals && counts)
+    counts->residual[static_cast<int>(h.residual_mode)] +=
+        (range.count + h.dct_block - 1) / h.dct_block;
   const TransformCodingParams tp{h.transform_step(), h.improvements.cross_product,
                                  h.cross_product_scale};
   const ResidualCodingParams rp{h.residual_step(), h.residual_mode, h.dct_block,
