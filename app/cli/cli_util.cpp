@@ -133,7 +133,8 @@ nlohmann::json StreamOptionsJson(const StreamInfo& i) {
   o.barycentre_removal = i.barycentre_removal;
   nlohmann::json out = nlohmann::json::object();
   for (const OptionSpec& spec : OptionTable())
-    if (spec.in_stream_header) out[spec.key] = OptionValueJson(spec.get(o));
+    if (spec.in_stream_header && spec.header_version <= i.version)
+      out[spec.key] = OptionValueJson(spec.get(o));
   return out;
 }
 }  // namespace

@@ -36,8 +36,16 @@ The **flag** is its name on the command line of `famc encode`, `famc rd`,
 description as its tooltip. Bits set quantisation steps relative to the key frame's
 bounding-box diagonal d. *Stream* says whether the option changes the bytes of the stream,
 *Header* whether the stream's header records its value (`famc info STREAM --json` lists those
-under `stream_options`).
+under `stream_options`); "format 2": only a format-2 header has the field. The encoder writes
+format 1 unless a format-2 tool is chosen (a residual mode other than dct and temporal,
+transform_ld or barycentre_removal), because format 1 decodes several times faster; the other
+format-2 options then have no effect.
 )";
+
+std::string HeaderCell(const OptionSpec& spec) {
+  if (!spec.in_stream_header) return "no";
+  return spec.header_version > 1 ? "format 2" : "yes";
+}
 
 constexpr const char* kUsage = R"(
 ## Reproducing an encode
@@ -92,8 +100,8 @@ void PrintMarkdown() {
     out += "| " + Code(spec.key) + " | " + Code(std::string("--") + spec.flag) + " | " +
            spec.label + " | " + EscapedCell(OptionRangeText(spec)) + " | " +
            Code(FormatOptionValue(spec.DefaultValue())) + " | " +
-           (spec.changes_stream ? "yes" : "no") + " | " + (spec.in_stream_header ? "yes" : "no") +
-           " | " + EscapedCell(help) + " |\n";
+           (spec.changes_stream ? "yes" : "no") + " | " + HeaderCell(spec) + " | " +
+           EscapedCell(help) + " |\n";
   }
   out += "\n## Shorthands\n\n";
   for (const OptionShorthand& s : OptionShorthands())

@@ -100,9 +100,11 @@ TEST_F(ParamsCli, EveryFlagOfTheTableSetsItsKey) {
     SCOPED_TRACE(spec.key);
     // 8 clusters (fast) unless the row is the cluster count itself.
     const bool clusters_row = spec.key == std::string("target_clusters");
-    const nlohmann::json j = Encode(
-        sample_, "s.famc",
-        std::string(clusters_row ? "" : "--clusters 8 ") + "--" + spec.flag + " " + spec.example);
+    // A row that only a format-2 header records is checked in a format-2 stream (LD residuals).
+    const std::string format2 = spec.header_version > 1 ? "--residual-mode ld " : "";
+    const nlohmann::json j = Encode(sample_, "s.famc",
+                                    std::string(clusters_row ? "" : "--clusters 8 ") + format2 +
+                                        "--" + spec.flag + " " + spec.example);
     ASSERT_TRUE(j.is_object());
     famc::EncoderOptions expected;
     if (!clusters_row) expected.target_clusters = 8;
@@ -112,6 +114,7 @@ TEST_F(ParamsCli, EveryFlagOfTheTableSetsItsKey) {
     // The stream's header gives the value back (famc info), or does not record the row.
     const nlohmann::json info = JsonOf(RunFamc("info " + Path("s.famc") + " --json"));
     ASSERT_TRUE(info.is_object());
+    EXPECT_GE(info["version"].get<int>(), spec.header_version);
     if (spec.in_stream_header)
       EXPECT_EQ(info["stream_options"][spec.key], JsonOfValue(spec.get(expected)));
     else

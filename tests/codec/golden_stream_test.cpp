@@ -126,8 +126,7 @@ INSTANTIATE_TEST_SUITE_P(V1, GoldenStream,
 INSTANTIATE_TEST_SUITE_P(V2, GoldenStream,
                          ::testing::Values(GoldenCase{"sheet_improved_all_tools", 2, true, false,
                                                       AllTools},
-                                           GoldenCase{"sheet_original_ld", 2, false, false,
-                                                      LdOnly},
+                                           GoldenCase{"sheet_original_ld", 2, false, false, LdOnly},
                                            GoldenCase{"sample6_lift_ld", 2, true, true, LiftLd}),
                          [](const auto& info) { return std::string(info.param.name); });
 

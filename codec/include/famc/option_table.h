@@ -53,6 +53,8 @@ struct OptionSpec {
   const char* example = nullptr;     // a valid value other than the default, as text
   OptionValue (*get)(const EncoderOptions&) = nullptr;
   void (*set)(EncoderOptions&, const OptionValue&) = nullptr;  // unchecked: use SetOption
+  // The oldest format version whose header has the field (famc info omits it from older streams).
+  uint16_t header_version = 1;
 
   // The value of a default-constructed EncoderOptions.
   OptionValue DefaultValue() const { return get(EncoderOptions{}); }

@@ -112,8 +112,8 @@ namespace {
 
 // Barycentre removal (transforms/barycentres.h): codes the barycentres with step Δ_T / 4 and
 // centres every frame on them, the key frame replaced by its decoded positions.
-void RemoveBarycentres(const Animation& anim, std::span<const float> key_positions,
-                       double step, TransformsStage& out) {
+void RemoveBarycentres(const Animation& anim, std::span<const float> key_positions, double step,
+                       TransformsStage& out) {
   const int32_t n = anim.vertex_count, frames = anim.frame_count;
   std::vector<double> g = FrameBarycentres(anim.positions, n, frames);
   const std::vector<double> g0 = FrameBarycentres(key_positions, n, 1);
@@ -220,8 +220,8 @@ uint16_t StreamFormatFor(const EncoderOptions& o) {
 }
 
 ResidualsKey MakeResidualsKey(const EncoderOptions& o) {
-  ResidualsKey key{o.qr, o.residual_mode, o.dct_block, o.ld_layers, o.ld_weights,
-                   o.neighbour_contexts};
+  ResidualsKey key{o.qr,        o.residual_mode, o.dct_block,
+                   o.ld_layers, o.ld_weights,    o.neighbour_contexts};
   key.format_version = StreamFormatFor(o);
   if (key.format_version == 1) {  // the format-2 fields do not change a format-1 stream
     const ResidualsKey format1{};
@@ -232,9 +232,7 @@ ResidualsKey MakeResidualsKey(const EncoderOptions& o) {
   return key;
 }
 
-bool ResidualsNeedTools(const ResidualsKey& key) {
-  return key.qr > 0 && ModeNeedsTools(key.mode);
-}
+bool ResidualsNeedTools(const ResidualsKey& key) { return key.qr > 0 && ModeNeedsTools(key.mode); }
 
 ResidualToolsKey MakeResidualToolsKey(const ResidualsKey& key) {
   return {key.ld_layers, key.ld_weights};
@@ -242,8 +240,8 @@ ResidualToolsKey MakeResidualToolsKey(const ResidualsKey& key) {
 
 ResidualTools RunResidualToolsStage(const Animation& anim, const KeyFrameStage& key_frame,
                                     const ResidualToolsKey& key) {
-  return BuildResidualTools(anim.vertex_count, anim.triangles,
-                            key_frame.encoding.decoded_positions, key.ld_layers, key.ld_weights);
+  return BuildResidualTools(anim.vertex_count, anim.triangles, key_frame.encoding.decoded_positions,
+                            key.ld_layers, key.ld_weights);
 }
 
 StatusOr<ResidualsStage> RunResidualsStage(const Animation& anim, const KeyFrameStage& key_frame,
