@@ -79,7 +79,12 @@ xvfb-run -a -s "-screen 0 1600x1000x24" \
 # Sanitizers (issue 6): the codec, the CLI and their unit tests built with ASan + UBSan at -O1
 # (the `asan` preset); any report or leak fails. The tests that need ../shared/data ran above;
 # here the data is declared absent (FAMC_SHARED_DATA_ABSENT=1) and they skip: under ASan they
-# would double the CI time.
+# would double the CI time. So are the seven tests that repeat whole encodes most (dense rate and
+# quality sweeps, RD fronts, one encode per option-table row): three quarters of the sanitizer
+# suite's time, while the shorter tests of the same suites still run every code path under ASan.
+asan_repeats='RateControl\.NeverAboveTarget|QualityControl\.Target|CodecCli\.TargetBpfv'
+asan_repeats+='|CompareCliTest\.(FrontsAreParetoOptimal|MeasuresMatchTheCurve|StedFrontDiffers)'
+asan_repeats+='|ParamsCli\.EveryFlagOfTheTable'
 phase "build (asan)"
 cmake --preset asan
 cmake --build --preset asan -j "$jobs"
@@ -87,7 +92,7 @@ phase "test suite (asan)"
 ASAN_OPTIONS=detect_leaks=1:halt_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
   FAMC_SHARED_DATA="$root/build/asan/no-shared-data" FAMC_UNPACKED_DATA="$root/build/asan/no-shared-data" \
   FAMC_SHARED_DATA_ABSENT=1 \
-  ctest --test-dir build/asan --output-on-failure -j "$jobs" --timeout 900 -FS shared_data -E unpack_shared_data
+  ctest --test-dir build/asan --output-on-failure -j "$jobs" --timeout 900 -FS shared_data -E "unpack_shared_data|$asan_repeats"
 
 # Fuzzers (clang, libFuzzer + ASan + UBSan): each for FAMC_FUZZ_SECONDS (default 30 under CI, 60
 # otherwise); any crash, timeout or memory blow-up fails. Prints executions per fuzzer.

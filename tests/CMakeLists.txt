@@ -111,6 +111,7 @@ endif()
 
 # Widget/GUI tests: each tests/widgets/*_test.cpp is its own QTest executable (needs X: Xvfb).
 if(FAMC_BUILD_GUI)
+  find_program(FAMC_XVFB Xvfb)
   set(FAMC_WIDGET_TEST_SOURCES
     widgets/animation_opener_test.cpp widgets/animation_view_test.cpp
     widgets/baseline_image_test.cpp widgets/comparison_views_test.cpp
@@ -135,9 +136,17 @@ if(FAMC_BUILD_GUI)
     target_link_libraries(${name} PRIVATE famc::widgets Qt6::Test)
     famc_test_defines(${name})
     add_dependencies(${name} famc_sample)
-    add_test(NAME gui.${name} COMMAND ${name})
-    # RUN_SERIAL: the live-encode stall test measures event-loop gaps; nothing else may load the CPU.
-    set_tests_properties(gui.${name} PROPERTIES LABELS gui TIMEOUT 300 RESOURCE_LOCK display RUN_SERIAL TRUE)
+    # With Xvfb each test has an X server of its own, so the GUI tests run in parallel (their
+    # responsiveness checks count GUI-thread CPU time, not wall time, so load does not fail them);
+    # without it they share $DISPLAY, one at a time.
+    if(FAMC_XVFB)
+      add_test(NAME gui.${name}
+               COMMAND bash ${CMAKE_SOURCE_DIR}/cmake/run-with-own-xvfb.sh $<TARGET_FILE:${name}>)
+      set_tests_properties(gui.${name} PROPERTIES LABELS gui TIMEOUT 300)
+    else()
+      add_test(NAME gui.${name} COMMAND ${name})
+      set_tests_properties(gui.${name} PROPERTIES LABELS gui TIMEOUT 300 RESOURCE_LOCK display)
+    endif()
   endforeach()
   # report_cli_test and sidecar_params_test run the inspector binary (and the latter famc).
   foreach(name report_cli_test sidecar_params_test)
