@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <string>
 #include <string_view>
 
 #include "famc/decoder.h"
@@ -96,6 +97,35 @@ TEST(EncoderStages, DefaultOptionsWriteAFormat1StreamThatDecodesToTheReconstruct
   ASSERT_TRUE(dec.ok()) << dec.status().ToString();
   EXPECT_EQ(dec->info.version, 1);
   EXPECT_EQ(dec->animation.positions, enc->reconstruction.positions);
+}
+
+// kOneShot predicts a block of frames at a time and hands its reconstruction over; kInteractive
+// keeps every frame's prediction. Both must give the same stream and the same floats.
+TEST(EncoderCaching, OneShotGivesTheInteractiveStreamAndReconstruction) {
+  const auto animation = std::make_shared<const Animation>(testing::WavySheet(10, 40));
+  for (int qr : {0, 7})
+    for (ResidualMode mode : {ResidualMode::kDct, ResidualMode::kTemporal, ResidualMode::kAuto}) {
+      SCOPED_TRACE("qr " + std::to_string(qr) + ", " + ResidualModeName(mode));
+      EncoderOptions o = FastOptions();
+      o.segment_frames = 17;  // segments that are not a whole number of blocks
+      o.dct_block = 8;
+      o.qr = qr;
+      o.residual_mode = mode;
+      Encoder interactive(animation, EncoderCaching::kInteractive);
+      Encoder one_shot(animation, EncoderCaching::kOneShot);
+      const auto a = interactive.Encode(o);
+      const auto b = one_shot.Encode(o);
+      ASSERT_TRUE(a.ok() && b.ok());
+      EXPECT_TRUE(a->bytes == b->bytes);
+      EXPECT_EQ(a->reconstruction.positions, b->reconstruction.positions);
+      // The one-shot encoder handed its residual stage over: the next encode codes it again.
+      const auto again = one_shot.Encode(o);
+      ASSERT_TRUE(again.ok());
+      EXPECT_TRUE(again->bytes == b->bytes);
+      EXPECT_EQ(again->reconstruction.positions, b->reconstruction.positions);
+      EXPECT_TRUE(one_shot.last_runs().residuals);
+      EXPECT_FALSE(one_shot.last_runs().weights);
+    }
 }
 
 TEST(EncoderStages, TheHeaderRecordsTheOptionsTheStagesUsed) {

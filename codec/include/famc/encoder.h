@@ -34,7 +34,7 @@ struct EncodeStats {
   int32_t clusters = 0;
   ResidualBlockCounts residual_blocks{};   // residual blocks coded by each mode
   ResidualBlockCounts transform_blocks{};  // control-point blocks by mode (transform_ld)
-  double seconds = 0;  // wall time of this Encode call
+  double seconds = 0;                      // wall time of this Encode call
   StageSeconds stage_seconds;
 };
 
@@ -54,10 +54,25 @@ struct EncodeResult {
   VertexWeights weights;
 };
 
+// What an Encoder keeps between two encodes. It always keeps each stage's result (a change of an
+// option re-runs only the stage that uses it and the ones after it).
+enum class EncoderCaching {
+  // Also the skinning prediction of every frame (8 bytes per vertex coordinate and frame) when it
+  // needs at most kPredictionCacheBytes, so that a change of qr alone codes the residuals without
+  // predicting again.
+  kInteractive,
+  // The least memory: the prediction is computed a block of frames at a time, and Encode moves
+  // the reconstruction into its result instead of copying it (the next Encode codes the
+  // residuals again). For one encode of a large animation.
+  kOneShot,
+};
+inline constexpr int64_t kPredictionCacheBytes = int64_t{256} << 20;
+
 class Encoder {
  public:
   // Takes shared ownership of the animation (it must not change while the Encoder lives).
-  explicit Encoder(std::shared_ptr<const Animation> animation);
+  explicit Encoder(std::shared_ptr<const Animation> animation,
+                   EncoderCaching caching = EncoderCaching::kInteractive);
   ~Encoder();
   Encoder(const Encoder&) = delete;
   Encoder& operator=(const Encoder&) = delete;
@@ -72,7 +87,9 @@ class Encoder {
   std::unique_ptr<Cache> cache_;
 };
 
-// One-shot convenience: validates the animation, encodes, returns the stream and stats.
+// One-shot convenience: validates the animation, encodes, returns the stream and stats. Uses
+// EncoderCaching::kOneShot and does not copy `animation`: peak memory is about the animation, its
+// reconstruction (4 bytes per coordinate each) and one block of frames of prediction.
 StatusOr<EncodeResult> EncodeAnimation(const Animation& animation, const EncoderOptions& options,
                                        const ProgressContext& progress = {});
 

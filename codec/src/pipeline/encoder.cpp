@@ -50,6 +50,7 @@ ProgressContext SubProgress(const ProgressContext& progress, double lo, double h
 
 struct Encoder::Cache {
   std::shared_ptr<const Animation> animation;
+  EncoderCaching caching = EncoderCaching::kInteractive;
   bool validated = false;
   StageRuns runs;
   StageSeconds seconds;
@@ -127,8 +128,11 @@ Status Encoder::Cache::RefreshStages(const EncoderKeys& keys, int threads,
   }));
   FAMC_RETURN_IF_ERROR(cancelled());
   FAMC_RETURN_IF_ERROR(Refresh(Stage::kWeights, weights, keys.weights, [&] {
+    const double prediction_bytes = 8.0 * 3 * anim.vertex_count * (anim.frame_count - 1.0);
+    const bool keep_prediction = caching == EncoderCaching::kInteractive &&
+                                 prediction_bytes <= static_cast<double>(kPredictionCacheBytes);
     return RunWeightsStage(anim, key_frame->result, segmentation->result, transforms->result,
-                           keys.weights, context(0.7, 0.8));
+                           keys.weights, keep_prediction, context(0.7, 0.8));
   }));
   FAMC_RETURN_IF_ERROR(cancelled());
   const bool needs_tools = ResidualsNeedTools(keys.residuals);
@@ -144,8 +148,10 @@ Status Encoder::Cache::RefreshStages(const EncoderKeys& keys, int threads,
   return cancelled();
 }
 
-Encoder::Encoder(std::shared_ptr<const Animation> animation) : cache_(std::make_unique<Cache>()) {
+Encoder::Encoder(std::shared_ptr<const Animation> animation, EncoderCaching caching)
+    : cache_(std::make_unique<Cache>()) {
   cache_->animation = std::move(animation);
+  cache_->caching = caching;
 }
 Encoder::~Encoder() = default;
 const StageRuns& Encoder::last_runs() const { return cache_->runs; }
@@ -181,11 +187,6 @@ StatusOr<EncodeResult> Encoder::Encode(const EncoderOptions& o, const ProgressCo
   recon.frame_rate = anim.frame_rate;
   recon.triangles = anim.triangles;
   recon.name = anim.name;
-  const std::vector<float>& key = stages.key_frame.encoding.decoded_positions;
-  const std::vector<float>& later = stages.residuals.reconstruction;
-  recon.positions.reserve(key.size() + later.size());
-  recon.positions.assign(key.begin(), key.end());
-  recon.positions.insert(recon.positions.end(), later.begin(), later.end());
 
   result.partition = stages.segmentation.segmentation.cluster_of_vertex;
   result.weights = stages.weights.weights;
@@ -200,6 +201,12 @@ StatusOr<EncodeResult> Encoder::Encode(const EncoderOptions& o, const ProgressCo
   st.residual_blocks = stages.residuals.blocks;
   st.transform_blocks = stages.transforms.blocks;
   st.stage_seconds = c.seconds;
+  if (c.caching == EncoderCaching::kOneShot) {  // last: `stages` refers to the moved stage
+    recon.positions = std::move(c.residuals->result.reconstruction);
+    c.residuals.reset();
+  } else {
+    recon.positions = stages.residuals.reconstruction;
+  }
   st.seconds = SecondsSince(start);
   progress.Report(1.0, "done");
   return result;
@@ -207,7 +214,9 @@ StatusOr<EncodeResult> Encoder::Encode(const EncoderOptions& o, const ProgressCo
 
 StatusOr<EncodeResult> EncodeAnimation(const Animation& animation, const EncoderOptions& options,
                                        const ProgressContext& progress) {
-  Encoder encoder(std::make_shared<const Animation>(animation));
+  // The encoder lives only in this call, so it may borrow the caller's animation.
+  Encoder encoder(std::shared_ptr<const Animation>(&animation, [](const Animation*) {}),
+                  EncoderCaching::kOneShot);
   return encoder.Encode(options, progress);
 }
 

@@ -190,7 +190,7 @@ WeightsKey MakeWeightsKey(const EncoderOptions& o) {
 StatusOr<WeightsStage> RunWeightsStage(const Animation& anim, const KeyFrameStage& key_frame,
                                        const SegmentationStage& segmentation,
                                        const TransformsStage& transforms, const WeightsKey& key,
-                                       const StageContext& context) {
+                                       bool keep_prediction, const StageContext& context) {
   context.progress.Report(0.0, "weights");
   // Keep a vertex's neighbour weights when the squared error they remove exceeds λ per bit,
   // λ = (ln 2 / 6) Δ_T² (high-rate slope of a uniform quantiser of step Δ_T).
@@ -204,13 +204,28 @@ StatusOr<WeightsStage> RunWeightsStage(const Animation& anim, const KeyFrameStag
   out.weights = EncodeWeights(enc, fit, fit_key, s.cluster_of_vertex, segmentation.adjacency,
                               transforms.transforms, wp, context.threads);
   out.payload = enc.Finish();
-  const int32_t coded_frames = anim.frame_count - 1;
-  out.prediction.assign(static_cast<size_t>(coded_frames) * anim.vertex_count * 3, 0.0);
-  PredictFrames(fit_key, out.weights, transforms.transforms, s.cluster_count, coded_frames,
-                out.prediction, context.threads);
-  if (!transforms.barycentres.empty())
-    AddBarycentres(out.prediction, anim.vertex_count, 1, coded_frames, transforms.barycentres);
+  out.predictor = SkinningPredictor(fit_key, out.weights, s.cluster_count);
+  if (keep_prediction)
+    PredictionOf(transforms, out, 1, anim.frame_count - 1, context.threads, out.prediction);
   return out;
+}
+
+std::span<const double> PredictionOf(const TransformsStage& transforms, const WeightsStage& weights,
+                                     int32_t first, int32_t frames, int threads,
+                                     std::vector<double>& scratch) {
+  const int32_t n = weights.predictor.vertex_count();
+  const size_t frame_floats = static_cast<size_t>(n) * 3;
+  const size_t count = static_cast<size_t>(frames) * frame_floats;
+  if (!weights.prediction.empty())
+    return std::span<const double>(weights.prediction).subspan((first - 1) * frame_floats, count);
+  const size_t k = static_cast<size_t>(weights.predictor.cluster_count());
+  scratch.resize(count);
+  weights.predictor.Predict(
+      std::span<const Affine>(transforms.transforms).subspan((first - 1) * k, frames * k), frames,
+      scratch, threads);
+  if (!transforms.barycentres.empty())
+    AddBarycentres(scratch, n, first, frames, transforms.barycentres);
+  return scratch;
 }
 
 uint16_t StreamFormatFor(const EncoderOptions& o) {
@@ -244,6 +259,33 @@ ResidualTools RunResidualToolsStage(const Animation& anim, const KeyFrameStage& 
                             key.ld_layers, key.ld_weights);
 }
 
+namespace {
+
+// Frames predicted at a time when the residual stage has no residuals to code.
+constexpr int32_t kPredictionBlockFrames = 16;
+
+// Format 1: one segment block by block (ResidualBlockFrames frames each), predicting each block
+// just before it is coded so that a weights stage without stored prediction needs one block.
+std::vector<uint8_t> EncodeFormat1Segment(const Animation& anim, const TransformsStage& transforms,
+                                          const WeightsStage& weights, const FrameSegment& seg,
+                                          const ResidualCodingParams& params,
+                                          std::span<float> reconstruction, int threads) {
+  ResidualEncoder coder(anim.vertex_count, params);
+  BinEncoder enc;
+  std::vector<double> scratch;
+  const size_t frame_floats = static_cast<size_t>(anim.vertex_count) * 3;
+  const int32_t block = ResidualBlockFrames(params);
+  for (int32_t b0 = 0; b0 < seg.frames; b0 += block) {
+    const int32_t n = std::min(block, seg.frames - b0);
+    const auto prediction = PredictionOf(transforms, weights, seg.first + b0, n, threads, scratch);
+    coder.EncodeBlock(enc, anim, seg.first + b0, n, prediction,
+                      reconstruction.subspan(b0 * frame_floats, n * frame_floats), threads);
+  }
+  return enc.Finish();
+}
+
+}  // namespace
+
 StatusOr<ResidualsStage> RunResidualsStage(const Animation& anim, const KeyFrameStage& key_frame,
                                            const TransformsStage& transforms,
                                            const WeightsStage& weights, const ResidualsKey& key,
@@ -253,29 +295,36 @@ StatusOr<ResidualsStage> RunResidualsStage(const Animation& anim, const KeyFrame
   if (ResidualsNeedTools(key) && !tools)
     return InternalError("residuals: the LD modes need the residual tools");
   ResidualsStage out;
-  out.reconstruction.assign(weights.prediction.size(), 0.0f);
+  const size_t frame_floats = static_cast<size_t>(anim.vertex_count) * 3;
+  out.reconstruction.assign(static_cast<size_t>(anim.frame_count) * frame_floats, 0.0f);
+  const std::vector<float>& key_positions = key_frame.encoding.decoded_positions;
+  std::copy(key_positions.begin(), key_positions.end(), out.reconstruction.begin());
   ResidualSegmentParams rp;
   rp.step = key_frame.bbox_diagonal / std::ldexp(1.0, key.qr);
   rp.block_frames = key.dct_block;
   rp.mode = key.mode;
   rp.neighbour_contexts = key.neighbour_contexts;
-  const size_t frame_floats = static_cast<size_t>(anim.vertex_count) * 3;
-  std::vector<double> target, decoded;
+  std::vector<double> target, decoded, scratch;
   for (const FrameSegment& seg : FrameSegments(anim.frame_count, transforms.segment_frames)) {
-    const size_t offset = static_cast<size_t>(seg.first - 1) * frame_floats;
     const size_t count = static_cast<size_t>(seg.frames) * frame_floats;
-    const std::span<const double> prediction(weights.prediction.data() + offset, count);
-    const std::span<float> reconstruction(out.reconstruction.data() + offset, count);
-    if (key.qr == 0) {
-      ReconstructWithoutResiduals(prediction, reconstruction);
-    } else if (key.format_version == 1) {
+    const std::span<float> reconstruction(
+        out.reconstruction.data() + static_cast<size_t>(seg.first) * frame_floats, count);
+    if (key.qr > 0 && key.format_version == 1) {
       const ResidualCodingParams params{rp.step, key.mode, key.dct_block};
-      BinEncoder enc;
-      EncodeResiduals(enc, anim, seg.first, seg.frames, prediction, params, reconstruction,
-                      context.threads);
-      out.payloads.push_back(SegmentPayload(seg.index, enc.Finish()));
+      out.payloads.push_back(
+          SegmentPayload(seg.index, EncodeFormat1Segment(anim, transforms, weights, seg, params,
+                                                         reconstruction, context.threads)));
       out.blocks[static_cast<int>(key.mode)] += (seg.frames + key.dct_block - 1) / key.dct_block;
+    } else if (key.qr == 0) {
+      for (int32_t b0 = 0; b0 < seg.frames; b0 += kPredictionBlockFrames) {
+        const int32_t n = std::min(kPredictionBlockFrames, seg.frames - b0);
+        ReconstructWithoutResiduals(
+            PredictionOf(transforms, weights, seg.first + b0, n, context.threads, scratch),
+            reconstruction.subspan(b0 * frame_floats, n * frame_floats));
+      }
     } else {
+      const auto prediction =
+          PredictionOf(transforms, weights, seg.first, seg.frames, context.threads, scratch);
       target.resize(count);
       const float* original = anim.positions.data() + static_cast<size_t>(seg.first) * frame_floats;
       for (size_t i = 0; i < count; ++i) target[i] = original[i] - prediction[i];

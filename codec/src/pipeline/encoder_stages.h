@@ -13,6 +13,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "famc/animation.h"
@@ -24,6 +25,7 @@
 #include "partition/segmentation.h"
 #include "residuals/residual_segment.h"
 #include "transforms/cluster_transforms.h"
+#include "weights/skinning_prediction.h"
 
 namespace famc {
 
@@ -116,15 +118,25 @@ struct WeightsKey {
 struct WeightsStage {
   VertexWeights weights;
   std::vector<uint8_t> payload;
-  std::vector<double> prediction;  // frames 1..F-1, V * 3 each
+  SkinningPredictor predictor;  // the weights applied to the fitting key frame
+  // Frames 1..F-1 of the skinning prediction, V * 3 each, when the stage keeps it (else empty:
+  // PredictionOf computes the frames the residual stage asks for).
+  std::vector<double> prediction;
 };
 WeightsKey MakeWeightsKey(const EncoderOptions& options);
+// `keep_prediction`: store every frame's prediction (8 bytes per coordinate) for the residual
+// stage, which a change of qr alone then re-runs without predicting again.
 StatusOr<WeightsStage> RunWeightsStage(const Animation& animation, const KeyFrameStage& key_frame,
                                        const SegmentationStage& segmentation,
                                        const TransformsStage& transforms, const WeightsKey& key,
-                                       const StageContext& context);
+                                       bool keep_prediction, const StageContext& context);
 
 // 5. Residuals against the prediction, segment by segment (none when qr == 0).
+// The prediction of coded frames [first, first + frames) (first >= 1): a view of the weights
+// stage's stored frames, or computed into `scratch` when the stage did not keep them.
+std::span<const double> PredictionOf(const TransformsStage& transforms, const WeightsStage& weights,
+                                     int32_t first, int32_t frames, int threads,
+                                     std::vector<double>& scratch);
 struct ResidualsKey {
   int qr = 0;
   ResidualMode mode = ResidualMode::kDct;
@@ -139,7 +151,7 @@ struct ResidualsKey {
 };
 struct ResidualsStage {
   std::vector<std::vector<uint8_t>> payloads;  // one RESI payload per segment; empty if qr == 0
-  std::vector<float> reconstruction;           // frames 1..F-1, what the decoder will produce
+  std::vector<float> reconstruction;           // frames 0..F-1, what the decoder will produce
   ResidualBlockCounts blocks{};                // residual blocks coded per mode
 };
 ResidualsKey MakeResidualsKey(const EncoderOptions& options);
@@ -166,8 +178,7 @@ StatusOr<ResidualsStage> RunResidualsStage(const Animation& animation,
                                            const KeyFrameStage& key_frame,
                                            const TransformsStage& transforms,
                                            const WeightsStage& weights, const ResidualsKey& key,
-                                           const ResidualTools* tools,
-                                           const StageContext& context);
+                                           const ResidualTools* tools, const StageContext& context);
 
 // Every stage's key for one set of options.
 struct EncoderKeys {
