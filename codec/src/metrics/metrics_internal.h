@@ -39,8 +39,11 @@ class SpatialSted {
   int32_t vertex_count_;
   MeshEdges mesh_;
   VertexEdgeSets neighbourhoods_;
-  std::vector<double> delta_;   // per edge: (l_o - l_d) / l_o
-  std::vector<double> weight_;  // per edge: l_o
+  struct EdgeTerm {
+    double weight;  // l_o
+    double delta;   // (l_o - l_d) / l_o
+  };
+  std::vector<EdgeTerm> edge_;  // per edge, side by side for the neighbourhood sums
 };
 
 // Temporal STED. Frame(f) must be called for f = 1, 2, ..., F - 1 in order (it keeps a sliding
