@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "famc/decoder.h"
 #include "famc/stream_parts.h"
@@ -53,21 +54,26 @@ TEST_F(StreamPartsTest, LaterFramesHaveMovingTransforms) {
   EXPECT_FALSE(std::equal(first.begin(), first.end(), last.begin()));
 }
 
+// Every frame of the CPU reconstruction from `parts` within 1e-5 of the diagonal of `decoded`.
+void ExpectCpuReconstructionMatches(const DecodedParts& parts, const Animation& decoded,
+                                    const std::string& label) {
+  const double tolerance = 1e-5 * BoundingBoxDiagonal(decoded);
+  std::vector<float> frame(static_cast<size_t>(decoded.vertex_count) * 3);
+  std::vector<double> scratch;
+  for (int32_t f = 0; f < decoded.frame_count; ++f) {
+    ASSERT_TRUE(ReconstructFrameOnCpu(parts, f, frame, scratch).ok());
+    double worst = 0;
+    for (size_t i = 0; i < frame.size(); ++i)
+      worst = std::max(worst, std::abs(double{frame[i]} - decoded.frame(f)[i]));
+    EXPECT_LE(worst, tolerance) << label << "frame " << f;
+  }
+}
+
 TEST_F(StreamPartsTest, CpuReconstructionReproducesDecoder) {
   auto parts = DecodeParts(bytes_);
   auto decoded = Decode(bytes_);
   ASSERT_TRUE(parts.ok() && decoded.ok());
-  const Animation& a = decoded->animation;
-  const double tolerance = 1e-5 * BoundingBoxDiagonal(a);
-  std::vector<float> frame(static_cast<size_t>(a.vertex_count) * 3);
-  std::vector<double> scratch;
-  for (int32_t f = 0; f < a.frame_count; ++f) {
-    ASSERT_TRUE(ReconstructFrameOnCpu(*parts, f, frame, scratch).ok());
-    double worst = 0;
-    for (size_t i = 0; i < frame.size(); ++i)
-      worst = std::max(worst, std::abs(double{frame[i]} - a.frame(f)[i]));
-    EXPECT_LE(worst, tolerance) << "frame " << f;
-  }
+  ExpectCpuReconstructionMatches(*parts, decoded->animation, "");
 }
 
 // Format 2 with barycentre removal (the transforms apply around each frame's barycentre) and
@@ -85,17 +91,8 @@ TEST(StreamPartsFormat2, CpuReconstructionReproducesDecoderWithBarycentreRemoval
     ASSERT_TRUE(parts.ok()) << parts.status().ToString();
     ASSERT_TRUE(decoded.ok()) << decoded.status().ToString();
     ASSERT_FALSE(decoded->barycentres.empty());
-    const Animation& a = decoded->animation;
-    const double tolerance = 1e-5 * BoundingBoxDiagonal(a);
-    std::vector<float> frame(static_cast<size_t>(a.vertex_count) * 3);
-    std::vector<double> scratch;
-    for (int32_t f = 0; f < a.frame_count; ++f) {
-      ASSERT_TRUE(ReconstructFrameOnCpu(*parts, f, frame, scratch).ok());
-      double worst = 0;
-      for (size_t i = 0; i < frame.size(); ++i)
-        worst = std::max(worst, std::abs(double{frame[i]} - a.frame(f)[i]));
-      EXPECT_LE(worst, tolerance) << (improved ? "improved" : "original") << ", frame " << f;
-    }
+    ExpectCpuReconstructionMatches(*parts, decoded->animation,
+                                   improved ? "improved, " : "original, ");
   }
 }
 
