@@ -25,6 +25,11 @@ add_test(NAME bench_smoke.bench_improvements
                  --csv ${CMAKE_CURRENT_BINARY_DIR}/improvements_smoke.csv)
 set_tests_properties(bench_smoke.bench_improvements PROPERTIES LABELS "bench;slow" TIMEOUT 120)
 
+# bench_keyframe: a plain program (key-frame chunk parts against Draco's own size, issue 18).
+add_executable(bench_keyframe ${CMAKE_CURRENT_SOURCE_DIR}/bench_keyframe.cpp)
+target_link_libraries(bench_keyframe PRIVATE famc::codec)
+target_include_directories(bench_keyframe PRIVATE ${CMAKE_SOURCE_DIR}/codec/src)
+
 # bench_scaling: seconds and peak memory per vertex-frame of famc encode/decode (child processes)
 # on cow and refined samples; the smoke test runs the bundled sample and a 3000 x 40 sample.
 find_package(nlohmann_json REQUIRED)

@@ -275,14 +275,13 @@ void CheckSharedKeyFrame(const std::filesystem::path& folder, const std::string&
 
 void PrintSizes(const std::string& name, const TestMesh& m, const KeyFrameEncoding& encoded) {
   std::printf(
-      "[ keyframe ] %s V=%d T=%zu bits=14 level=7: sequential %lld B, edgebreaker %lld B"
-      " (draco %lld + permutations %lld when chosen), chosen %s %lld B\n",
+      "[ keyframe ] %s V=%d T=%zu bits=14 level=10: sequential %lld B, edgebreaker %lld B"
+      " (draco %lld + permutations %lld when chosen), chosen variant %d %lld B\n",
       name.c_str(), m.vertex_count, m.triangles.size(),
       static_cast<long long>(encoded.sizes.sequential_total_bytes),
       static_cast<long long>(encoded.sizes.edgebreaker_total_bytes),
       static_cast<long long>(encoded.sizes.draco_bytes),
-      static_cast<long long>(encoded.sizes.permutation_bytes),
-      encoded.variant == KeyFrameVariant::kEdgebreaker ? "edgebreaker" : "sequential",
+      static_cast<long long>(encoded.sizes.permutation_bytes), static_cast<int>(encoded.variant),
       static_cast<long long>(encoded.sizes.total_bytes));
 }
 

@@ -36,12 +36,20 @@ void ExpectErrorOrValidMesh(std::span<const uint8_t> bytes) {
   }
 }
 
-class KeyFrameCorruption : public ::testing::TestWithParam<bool> {};
+// Options that make the encoder write `variant` (on a grid, where every variant applies).
+KeyFrameOptions OptionsFor(KeyFrameVariant variant) {
+  KeyFrameOptions options;
+  options.try_edgebreaker = variant != KeyFrameVariant::kSequential;
+  options.try_symbol_order = variant == KeyFrameVariant::kEdgebreaker;
+  options.try_context_order = variant == KeyFrameVariant::kEdgebreakerContext;
+  return options;
+}
+
+class KeyFrameCorruption : public ::testing::TestWithParam<KeyFrameVariant> {};
 
 TEST_P(KeyFrameCorruption, EveryTruncationIsAnError) {
-  KeyFrameOptions options;
-  options.try_edgebreaker = GetParam();
-  const KeyFrameEncoding encoded = EncodeOrDie(GridMesh(8, 6, 2), options);
+  const KeyFrameEncoding encoded = EncodeOrDie(GridMesh(8, 6, 2), OptionsFor(GetParam()));
+  ASSERT_EQ(encoded.variant, GetParam());
   for (size_t length = 0; length < encoded.bytes.size(); ++length) {
     auto decoded = DecodeKeyFrame(std::span(encoded.bytes).first(length));
     EXPECT_FALSE(decoded.ok()) << "length " << length;
@@ -50,11 +58,8 @@ TEST_P(KeyFrameCorruption, EveryTruncationIsAnError) {
 }
 
 TEST_P(KeyFrameCorruption, FlippedBytesGiveErrorOrValidMesh) {
-  KeyFrameOptions options;
-  options.try_edgebreaker = GetParam();
-  const KeyFrameEncoding encoded = EncodeOrDie(GridMesh(8, 6, 2), options);
-  ASSERT_EQ(encoded.variant,
-            GetParam() ? KeyFrameVariant::kEdgebreaker : KeyFrameVariant::kSequential);
+  const KeyFrameEncoding encoded = EncodeOrDie(GridMesh(8, 6, 2), OptionsFor(GetParam()));
+  ASSERT_EQ(encoded.variant, GetParam());
   std::mt19937 rng(1234);
   for (int trial = 0; trial < 300; ++trial) {
     std::vector<uint8_t> bytes = encoded.bytes;
@@ -65,14 +70,62 @@ TEST_P(KeyFrameCorruption, FlippedBytesGiveErrorOrValidMesh) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Variants, KeyFrameCorruption, ::testing::Values(false, true));
+// The side-information block (the chunk's last block) damaged behind a repaired CRC, so that the
+// order decoder itself sees the damage: truncations, flipped bytes and random tails.
+TEST_P(KeyFrameCorruption, DamagedOrderBlockWithRepairedCrcIsHandled) {
+  if (GetParam() == KeyFrameVariant::kSequential) GTEST_SKIP() << "no order block";
+  const KeyFrameEncoding encoded = EncodeOrDie(GridMesh(8, 6, 2), OptionsFor(GetParam()));
+  ByteReader r(encoded.bytes);
+  ASSERT_TRUE(r.GetU8().ok() && r.GetVarint().ok() && r.GetVarint().ok());
+  const uint64_t draco_size = *r.GetVarint();
+  ASSERT_TRUE(r.Skip(4).ok() && r.Skip(draco_size).ok());
+  const size_t draco_end = r.offset();
+  const uint64_t order_size = *r.GetVarint();
+  ASSERT_TRUE(r.Skip(4).ok());
+  const auto order_span = *r.GetBytes(order_size);
+  const std::vector<uint8_t> order(order_span.begin(), order_span.end());
+  auto rebuild = [&](const std::vector<uint8_t>& block) {
+    ByteWriter chunk;
+    chunk.PutBytes(std::span(encoded.bytes).first(draco_end));
+    chunk.PutVarint(block.size());
+    chunk.PutU32(Crc32(block));
+    chunk.PutBytes(block);
+    return chunk.Take();
+  };
+  ASSERT_EQ(rebuild(order), encoded.bytes);
+  std::mt19937 rng(77);
+  for (int trial = 0; trial < 400; ++trial) {
+    std::vector<uint8_t> damaged = order;
+    if (trial % 4 == 0) {
+      damaged.resize(rng() % damaged.size());
+    } else if (trial % 4 == 1) {
+      for (size_t i = rng() % damaged.size(); i < damaged.size(); ++i)
+        damaged[i] = static_cast<uint8_t>(rng());
+    } else {
+      damaged[rng() % damaged.size()] ^= static_cast<uint8_t>(1 + rng() % 255);
+    }
+    ExpectErrorOrValidMesh(rebuild(damaged));
+  }
+  // A vertex stream claiming more bytes than the block holds.
+  std::vector<uint8_t> overlong = {0xFF, 0x7F};
+  overlong.insert(overlong.end(), order.begin() + 1, order.end());
+  if (GetParam() == KeyFrameVariant::kEdgebreakerContext) {
+    EXPECT_EQ(DecodeKeyFrame(rebuild(overlong)).status().code(), StatusCode::kCorruptData);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Variants, KeyFrameCorruption,
+                         ::testing::Values(KeyFrameVariant::kSequential,
+                                           KeyFrameVariant::kEdgebreaker,
+                                           KeyFrameVariant::kEdgebreakerContext),
+                         [](const auto& info) { return std::to_string(int(info.param)); });
 
 TEST(KeyFrameCodec, RandomBytesGiveErrorOrValidMesh) {
   std::mt19937 rng(99);
   for (int trial = 0; trial < 300; ++trial) {
     std::vector<uint8_t> bytes(rng() % 200);
     for (uint8_t& b : bytes) b = static_cast<uint8_t>(rng());
-    if (!bytes.empty() && trial % 2 == 0) bytes[0] = static_cast<uint8_t>(trial % 4);
+    if (!bytes.empty() && trial % 2 == 0) bytes[0] = static_cast<uint8_t>(trial % 4);  // 3: unknown
     ExpectErrorOrValidMesh(bytes);
   }
 }
@@ -155,7 +208,8 @@ TEST(KeyFrameCodec, RejectsAVertexCountVarintAbove64Bits) {
 }
 
 TEST(KeyFrameCodec, RejectsAnOverlongPointCountInThePermutationBlock) {
-  const KeyFrameEncoding encoded = EncodeOrDie(GridMesh(8, 6, 3), {});
+  const KeyFrameEncoding encoded =
+      EncodeOrDie(GridMesh(8, 6, 3), OptionsFor(KeyFrameVariant::kEdgebreaker));
   ASSERT_EQ(encoded.variant, KeyFrameVariant::kEdgebreaker);
   // Rebuild the chunk with the permutation block's first varint (the point count) padded.
   ByteReader r(encoded.bytes);

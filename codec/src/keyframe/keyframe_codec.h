@@ -1,13 +1,16 @@
 // keyframe_codec.h: the key-frame chunk (connectivity + frame-0 positions), coded with Draco.
 //
 // The decoder gives back the input's vertex order and the triangle list exactly (same triangle
-// order, same corner order); only the positions are quantised. Two exact variants are tried and
-// the smaller one is kept (a tag byte in the chunk says which):
+// order, same corner order); only the positions are quantised. The exact variants are tried and
+// the smallest one is kept (a tag byte in the chunk says which):
 //   - kSequential: Draco's sequential mesh coding, which keeps vertex and triangle order itself;
 //   - kEdgebreaker: Draco's edgebreaker (smaller connectivity, but it renumbers vertices, splits
 //     non-manifold ones and reorders triangles), followed by the map from decoded points to input
 //     vertices and the input triangle order (first corner + index among incident triangles),
-//     entropy coded with Draco's symbol coder.
+//     entropy coded with Draco's symbol coder;
+//   - kEdgebreakerContext: the same Draco stream, with the order predicted from the decoded
+//     mesh (neighbours' input indices, triangles adjacent to the previous ones) and coded with
+//     the project's CABAC (order_context_coding.h). Needs edgebreaker to split no vertex.
 // Edgebreaker is only tried when there are triangles, none repeats an index and every vertex is
 // used, and it is only kept when a full decode reproduces the input exactly. A mesh without
 // triangles uses kSequential with a Draco point cloud (sequential order); an empty mesh has no
@@ -17,11 +20,13 @@
 //   u8 variant, varint V, varint T, varint draco_size, u32 crc32(draco bytes), draco bytes,
 //   [kEdgebreaker only: varint extra_size, u32 crc32(extra bytes), extra bytes: varint
 //    point_count (Draco's points, >= V), then the vertex-map, first-corner and triangle-order
-//    symbol streams]. A chunk of an empty mesh (V = 0) has no Draco block.
+//    symbol streams; kEdgebreakerContext: varint order_size, u32 crc32, the order block of
+//    order_context_coding.h]. A chunk of an empty mesh (V = 0) has no Draco block.
 //
 // Files: keyframe_encoder.cpp (input checks, the variant choice) and keyframe_decoder.cpp,
 // keyframe_chunk.h (the chunk's framing, byte_io varints), draco_bridge.h (arrays to and from
-// Draco), order_side_info.h (the edgebreaker variant's vertex map and triangle order).
+// Draco), order_side_info.h (kEdgebreaker's vertex map and triangle order),
+// order_context_coding.h (kEdgebreakerContext's).
 //
 // Thread safety: all functions are reentrant (no shared state).
 #pragma once
@@ -47,22 +52,28 @@ struct KeyFrameOptions {
   // so the decoded error per coordinate is at most 0.5 * L / (2^bits - 1) (plus float rounding).
   int position_bits = 14;
   // Draco speed trade-off, 0..10: Draco's encoder and decoder speed = 10 - compression_level.
-  int compression_level = 7;
+  int compression_level = 10;
   // When false only kSequential is used (for measurements and tests).
   bool try_edgebreaker = true;
+  // Which edgebreaker side informations are tried (for measurements and tests).
+  bool try_symbol_order = true;
+  bool try_context_order = true;
 };
 
 // Which Draco method a key-frame chunk uses (the chunk's first byte).
-enum class KeyFrameVariant : uint8_t { kSequential = 0, kEdgebreaker = 1 };
+enum class KeyFrameVariant : uint8_t { kSequential = 0, kEdgebreaker = 1, kEdgebreakerContext = 2 };
 
 // Byte counts of one encoding, for read-outs and measurements.
 struct KeyFrameSizes {
-  int64_t draco_bytes = 0;        // the Draco stream
-  int64_t permutation_bytes = 0;  // vertex + triangle permutations and rotations (edgebreaker)
-  int64_t total_bytes = 0;        // the whole chunk payload, headers and CRCs included
+  int64_t draco_bytes = 0;           // the Draco stream
+  int64_t permutation_bytes = 0;     // vertex + triangle permutations and rotations (edgebreaker)
+  int64_t order_vertex_bytes = 0;    // kEdgebreakerContext: the vertex-order part of the above
+  int64_t order_triangle_bytes = 0;  // kEdgebreakerContext: the triangle-order part
+  int64_t total_bytes = 0;           // the whole chunk payload, headers and CRCs included
   // Sizes of each variant that was tried (0 when not tried or not exact).
   int64_t sequential_total_bytes = 0;
-  int64_t edgebreaker_total_bytes = 0;
+  int64_t edgebreaker_total_bytes = 0;  // the smaller edgebreaker chunk
+  int64_t context_total_bytes = 0;      // the kEdgebreakerContext chunk
 };
 
 struct KeyFrameEncoding {

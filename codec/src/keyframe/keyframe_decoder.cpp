@@ -10,6 +10,7 @@
 #include "keyframe/draco_bridge.h"
 #include "keyframe/keyframe_chunk.h"
 #include "keyframe/keyframe_codec.h"
+#include "keyframe/order_context_coding.h"
 #include "keyframe/order_side_info.h"
 
 namespace famc {
@@ -18,7 +19,7 @@ namespace {
 StatusOr<DecodedKeyFrame> DecodeKeyFrameImpl(std::span<const uint8_t> bytes, const Limits& limits) {
   ByteReader reader(bytes, "key frame");
   FAMC_ASSIGN_OR_RETURN(const uint8_t variant_byte, reader.GetU8());
-  if (variant_byte > static_cast<uint8_t>(KeyFrameVariant::kEdgebreaker))
+  if (variant_byte > static_cast<uint8_t>(KeyFrameVariant::kEdgebreakerContext))
     return UnsupportedError("key frame: unknown variant " + std::to_string(variant_byte));
   const auto variant = static_cast<KeyFrameVariant>(variant_byte);
   FAMC_ASSIGN_OR_RETURN(const uint64_t vertex_count, reader.GetVarint());
@@ -41,7 +42,10 @@ StatusOr<DecodedKeyFrame> DecodeKeyFrameImpl(std::span<const uint8_t> bytes, con
   }
   FAMC_ASSIGN_OR_RETURN(const std::span<const uint8_t> draco, GetCheckedBlock(reader, "draco"));
   OrderSideInfo order{static_cast<int64_t>(vertex_count), {}};
-  if (variant == KeyFrameVariant::kEdgebreaker) {
+  if (variant == KeyFrameVariant::kEdgebreakerContext) {
+    FAMC_ASSIGN_OR_RETURN(order.symbols, GetCheckedBlock(reader, "order"));
+    if (triangle_count == 0) return CorruptDataError("key frame: edgebreaker without triangles");
+  } else if (variant == KeyFrameVariant::kEdgebreaker) {
     FAMC_ASSIGN_OR_RETURN(const std::span<const uint8_t> extra,
                           GetCheckedBlock(reader, "permutations"));
     FAMC_ASSIGN_OR_RETURN(
@@ -62,7 +66,11 @@ StatusOr<DecodedKeyFrame> DecodeKeyFrameImpl(std::span<const uint8_t> bytes, con
     out.positions = std::move(decoded.positions);
     return out;
   }
-  FAMC_RETURN_IF_ERROR(ApplyOrderSideInfo(order, decoded, out));
+  if (variant == KeyFrameVariant::kEdgebreakerContext) {
+    FAMC_RETURN_IF_ERROR(DecodeContextOrder(order.symbols, decoded, out));
+  } else {
+    FAMC_RETURN_IF_ERROR(ApplyOrderSideInfo(order, decoded, out));
+  }
   return out;
 }
 

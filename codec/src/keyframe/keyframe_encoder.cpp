@@ -10,6 +10,7 @@
 #include "keyframe/draco_bridge.h"
 #include "keyframe/keyframe_chunk.h"
 #include "keyframe/keyframe_codec.h"
+#include "keyframe/order_context_coding.h"
 #include "keyframe/order_side_info.h"
 
 namespace famc {
@@ -29,12 +30,13 @@ bool IsEdgebreakerFriendly(int32_t vertex_count, std::span<const Triangle> trian
   return std::all_of(used.begin(), used.end(), [](uint8_t u) { return u != 0; });
 }
 
-// Builds the edgebreaker chunk; an error means "not exact here, use sequential".
-StatusOr<std::vector<uint8_t>> EncodeEdgebreakerChunk(int32_t vertex_count,
-                                                      std::span<const Triangle> triangles,
-                                                      std::span<const float> positions,
-                                                      const KeyFrameOptions& options,
-                                                      int64_t* draco_bytes, int64_t* extra_bytes) {
+// The edgebreaker decode with `tags` = the input vertex of each point; an error means "not exact
+// here, use sequential".
+StatusOr<DracoArrays> TaggedEdgebreakerDecode(int32_t vertex_count,
+                                              std::span<const Triangle> triangles,
+                                              std::span<const float> positions,
+                                              const KeyFrameOptions& options,
+                                              std::vector<uint8_t>* draco) {
   // The tagged stream tells which input vertex each decoded point is; the untagged stream (the
   // one we send) must decode to the same connectivity and positions, which we check.
   FAMC_ASSIGN_OR_RETURN(const std::vector<uint8_t> tagged_bytes,
@@ -44,10 +46,10 @@ StatusOr<std::vector<uint8_t>> EncodeEdgebreakerChunk(int32_t vertex_count,
   if (tagged.tags.size() != static_cast<size_t>(tagged.point_count)) {
     return InternalError("key frame: edgebreaker lost the vertex tags");
   }
-  FAMC_ASSIGN_OR_RETURN(const std::vector<uint8_t> draco,
-                        EncodeDracoMesh(vertex_count, triangles, positions, /*with_tags=*/false,
-                                        DracoMethod::kEdgebreaker, options));
-  FAMC_ASSIGN_OR_RETURN(DracoArrays plain, DecodeDracoMesh(draco, -1, triangles.size()));
+  FAMC_ASSIGN_OR_RETURN(*draco,
+                        EncodeDracoMesh(vertex_count, triangles, positions,
+                                        /*with_tags=*/false, DracoMethod::kEdgebreaker, options));
+  FAMC_ASSIGN_OR_RETURN(DracoArrays plain, DecodeDracoMesh(*draco, -1, triangles.size()));
   // Draco numbers decoded points differently when extra attributes exist (by first corner
   // instead of by vertex), so relate the two decodes corner by corner and require consistency.
   if (plain.triangles.size() != tagged.triangles.size()) {
@@ -66,22 +68,68 @@ StatusOr<std::vector<uint8_t>> EncodeEdgebreakerChunk(int32_t vertex_count,
     }
   }
   plain.tags = std::move(original_of_plain);
-  FAMC_ASSIGN_OR_RETURN(const std::vector<uint8_t> extra,
-                        EncodeOrderSideInfo(plain, vertex_count, triangles));
+  return plain;
+}
+
+// One edgebreaker chunk with the side information `extra`, kept only when the decoder
+// reproduces the input triangles exactly.
+StatusOr<std::vector<uint8_t>> EdgebreakerChunk(KeyFrameVariant variant, int32_t vertex_count,
+                                                std::span<const Triangle> triangles,
+                                                std::span<const uint8_t> draco,
+                                                std::span<const uint8_t> extra) {
   ByteWriter writer;
-  PutKeyFrameChunkHeader(writer, KeyFrameVariant::kEdgebreaker, vertex_count, triangles.size());
+  PutKeyFrameChunkHeader(writer, variant, vertex_count, triangles.size());
   PutCheckedBlock(writer, draco);
   PutCheckedBlock(writer, extra);
   std::vector<uint8_t> chunk = writer.Take();
-  // Keep the variant only when the decoder reproduces the input triangles exactly.
   FAMC_ASSIGN_OR_RETURN(DecodedKeyFrame check, DecodeKeyFrame(chunk));
   if (!std::equal(check.triangles.begin(), check.triangles.end(), triangles.begin(),
                   triangles.end())) {
     return InternalError("key frame: edgebreaker round trip is not exact");
   }
-  *draco_bytes = static_cast<int64_t>(draco.size());
-  *extra_bytes = static_cast<int64_t>(extra.size());
   return chunk;
+}
+
+// The smaller exact edgebreaker chunk: the context-coded order (kEdgebreakerContext) when it
+// applies, else or when larger the symbol-coded one (kEdgebreaker).
+StatusOr<std::vector<uint8_t>> EncodeEdgebreakerChunk(int32_t vertex_count,
+                                                      std::span<const Triangle> triangles,
+                                                      std::span<const float> positions,
+                                                      const KeyFrameOptions& options,
+                                                      KeyFrameSizes* sizes) {
+  std::vector<uint8_t> draco;
+  FAMC_ASSIGN_OR_RETURN(
+      const DracoArrays plain,
+      TaggedEdgebreakerDecode(vertex_count, triangles, positions, options, &draco));
+  std::vector<uint8_t> best;
+  if (options.try_symbol_order) {
+    auto extra = EncodeOrderSideInfo(plain, vertex_count, triangles);
+    auto chunk = extra.ok() ? EdgebreakerChunk(KeyFrameVariant::kEdgebreaker, vertex_count,
+                                               triangles, draco, *extra)
+                            : StatusOr<std::vector<uint8_t>>(extra.status());
+    if (chunk.ok()) {
+      best = std::move(chunk).value();
+      sizes->permutation_bytes = static_cast<int64_t>(extra->size());
+      sizes->order_vertex_bytes = sizes->order_triangle_bytes = 0;
+    }
+  }
+  if (options.try_context_order) {
+    ContextOrderSizes parts;
+    auto extra = EncodeContextOrder(plain, vertex_count, triangles, &parts);
+    auto chunk = extra.ok() ? EdgebreakerChunk(KeyFrameVariant::kEdgebreakerContext, vertex_count,
+                                               triangles, draco, *extra)
+                            : StatusOr<std::vector<uint8_t>>(extra.status());
+    if (chunk.ok()) sizes->context_total_bytes = static_cast<int64_t>(chunk->size());
+    if (chunk.ok() && (best.empty() || chunk->size() < best.size())) {
+      best = std::move(chunk).value();
+      sizes->permutation_bytes = static_cast<int64_t>(extra->size());
+      sizes->order_vertex_bytes = parts.vertex_bytes;
+      sizes->order_triangle_bytes = parts.triangle_bytes;
+    }
+  }
+  if (best.empty()) return InternalError("key frame: no exact edgebreaker variant");
+  sizes->draco_bytes = static_cast<int64_t>(draco.size());
+  return best;
 }
 
 Status CheckEncoderInput(int32_t vertex_count, std::span<const Triangle> triangles,
@@ -139,16 +187,18 @@ StatusOr<KeyFrameEncoding> ChooseVariant(int32_t vertex_count, std::span<const T
   result.sizes.draco_bytes = sequential_draco;
 
   if (options.try_edgebreaker && IsEdgebreakerFriendly(vertex_count, triangles)) {
-    int64_t draco_bytes = 0, extra_bytes = 0;
-    auto edgebreaker = EncodeEdgebreakerChunk(vertex_count, triangles, positions, options,
-                                              &draco_bytes, &extra_bytes);
+    KeyFrameSizes sizes;
+    auto edgebreaker = EncodeEdgebreakerChunk(vertex_count, triangles, positions, options, &sizes);
     if (edgebreaker.ok()) {
       result.sizes.edgebreaker_total_bytes = static_cast<int64_t>(edgebreaker->size());
+      result.sizes.context_total_bytes = sizes.context_total_bytes;
       if (edgebreaker->size() < result.bytes.size()) {
         result.bytes = std::move(edgebreaker).value();
-        result.variant = KeyFrameVariant::kEdgebreaker;
-        result.sizes.draco_bytes = draco_bytes;
-        result.sizes.permutation_bytes = extra_bytes;
+        result.variant = static_cast<KeyFrameVariant>(result.bytes[0]);
+        result.sizes.draco_bytes = sizes.draco_bytes;
+        result.sizes.permutation_bytes = sizes.permutation_bytes;
+        result.sizes.order_vertex_bytes = sizes.order_vertex_bytes;
+        result.sizes.order_triangle_bytes = sizes.order_triangle_bytes;
       }
     }
   }

@@ -17,21 +17,16 @@ int64_t UnZigZag(uint32_t u) { return static_cast<int64_t>(u >> 1) ^ -static_cas
 // the work of the triangle-order scan.
 constexpr int64_t kMaxIncidentTriangles = 1024;
 
-// Triangles around each vertex (CSR: ids of triangles[j] touching v are
-// list[offset[v]..offset[v+1]), ascending j). Empty when some vertex exceeds the bound.
-struct IncidentTriangles {
-  std::vector<int64_t> offset;
-  std::vector<int32_t> list;
-};
+}  // namespace
 
 bool BuildIncidentTriangles(int64_t vertex_count, std::span<const Triangle> triangles,
-                            IncidentTriangles* out) {
+                            IncidentTriangles* out, int64_t max_per_vertex) {
   out->offset.assign(vertex_count + 1, 0);
   for (const Triangle& t : triangles) {
     for (int32_t v : t) ++out->offset[v + 1];
   }
   for (int64_t v = 0; v < vertex_count; ++v) {
-    if (out->offset[v + 1] > kMaxIncidentTriangles) return false;
+    if (out->offset[v + 1] > max_per_vertex) return false;
     out->offset[v + 1] += out->offset[v];
   }
   out->list.resize(out->offset[vertex_count]);
@@ -42,11 +37,12 @@ bool BuildIncidentTriangles(int64_t vertex_count, std::span<const Triangle> tria
   return true;
 }
 
-// `t` rotated so that it starts with vertex a (precondition: a is a corner of t).
 Triangle StartingAt(const Triangle& t, int32_t a) {
   const int r = t[0] == a ? 0 : (t[1] == a ? 1 : 2);
   return {t[r], t[(r + 1) % 3], t[(r + 2) % 3]};
 }
+
+namespace {
 
 Triangle Canonical(const Triangle& t, int* rotation) {
   int r = 0;
@@ -82,7 +78,8 @@ std::vector<int32_t> CanonicalTriangleOrder(std::span<const Triangle> canonical)
   return order;
 }
 
-// `triangles` with every point replaced by its input vertex `orig[point]`.
+}  // namespace
+
 std::vector<Triangle> Relabelled(std::span<const Triangle> triangles,
                                  std::span<const int32_t> orig) {
   std::vector<Triangle> out(triangles.size());
@@ -92,6 +89,8 @@ std::vector<Triangle> Relabelled(std::span<const Triangle> triangles,
   }
   return out;
 }
+
+namespace {
 
 // Encoder: the input vertex of each decoded point, as zigzag residuals from the prediction.
 StatusOr<std::vector<uint32_t>> VertexMapSymbols(const DracoArrays& decoded, int32_t vertex_count) {
@@ -114,8 +113,8 @@ StatusOr<std::vector<uint32_t>> VertexMapSymbols(const DracoArrays& decoded, int
   return symbols;
 }
 
-// Encoder: the decoded triangle of each input triangle, matched through the canonical forms
-// (equal forms are handed out in input order). `mapped`: the decoded triangles relabelled.
+}  // namespace
+
 StatusOr<std::vector<int32_t>> MatchInputTriangles(std::span<const Triangle> mapped,
                                                    std::span<const Triangle> input) {
   std::vector<Triangle> canonical(mapped.size());
@@ -134,6 +133,8 @@ StatusOr<std::vector<int32_t>> MatchInputTriangles(std::span<const Triangle> map
   return decoded_of_input;
 }
 
+namespace {
+
 struct TriangleOrderSymbols {
   std::vector<uint32_t> corner, local;  // per input triangle
 };
@@ -144,7 +145,7 @@ StatusOr<TriangleOrderSymbols> EncodeTriangleOrder(std::span<const Triangle> map
                                                    std::span<const Triangle> input,
                                                    std::span<const int32_t> decoded_of_input) {
   IncidentTriangles incident;
-  if (!BuildIncidentTriangles(vertex_count, mapped, &incident)) {
+  if (!BuildIncidentTriangles(vertex_count, mapped, &incident, kMaxIncidentTriangles)) {
     return InternalError("key frame: a vertex has too many triangles for the edgebreaker variant");
   }
   TriangleOrderSymbols symbols{std::vector<uint32_t>(input.size()),
@@ -195,7 +196,7 @@ StatusOr<std::vector<int32_t>> DecodeVertexMap(std::span<const uint32_t> symbols
 Status DecodeTriangleOrder(const TriangleOrderSymbols& symbols, std::span<const Triangle> mapped,
                            int64_t vertex_count, std::vector<Triangle>& triangles) {
   IncidentTriangles incident;
-  if (!BuildIncidentTriangles(vertex_count, mapped, &incident)) {
+  if (!BuildIncidentTriangles(vertex_count, mapped, &incident, kMaxIncidentTriangles)) {
     return CorruptDataError("key frame: a vertex has more than " +
                             std::to_string(kMaxIncidentTriangles) + " triangles");
   }

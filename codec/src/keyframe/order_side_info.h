@@ -47,4 +47,29 @@ StatusOr<OrderSideInfo> ParseOrderSideInfo(std::span<const uint8_t> block, int64
 Status ApplyOrderSideInfo(const OrderSideInfo& info, const DracoArrays& decoded,
                           DecodedKeyFrame& out);
 
+// Helpers shared with order_context_coding.cpp.
+
+// Triangles around each vertex (CSR: ids of triangles[j] touching v are
+// list[offset[v]..offset[v+1]), ascending j). False when some vertex has more than
+// `max_per_vertex`.
+struct IncidentTriangles {
+  std::vector<int64_t> offset;
+  std::vector<int32_t> list;
+};
+bool BuildIncidentTriangles(int64_t vertex_count, std::span<const Triangle> triangles,
+                            IncidentTriangles* out, int64_t max_per_vertex);
+
+// `t` rotated so that it starts with vertex a (precondition: a is a corner of t).
+Triangle StartingAt(const Triangle& t, int32_t a);
+
+// `triangles` with every point replaced by its input vertex `orig[point]`.
+std::vector<Triangle> Relabelled(std::span<const Triangle> triangles,
+                                 std::span<const int32_t> orig);
+
+// Encoder: the decoded triangle of each input triangle, matched through the canonical forms
+// (equal forms are handed out in input order). `mapped`: the decoded triangles relabelled.
+// kInternal when the triangle sets differ.
+StatusOr<std::vector<int32_t>> MatchInputTriangles(std::span<const Triangle> mapped,
+                                                   std::span<const Triangle> input);
+
 }  // namespace famc

@@ -1,0 +1,417 @@
+#include "keyframe/order_context_coding.h"
+
+#include <algorithm>
+#include <array>
+#include <cstring>
+#include <string>
+
+#include "bitstream/byte_io.h"
+#include "entropy/binarization.h"
+#include "entropy/cabac.h"
+#include "keyframe/order_side_info.h"
+
+namespace famc {
+namespace {
+
+constexpr size_t kVertexCandidates = 8;
+constexpr int kRecentTriangles = 8;
+constexpr size_t kTriangleCandidates = 16;
+
+// The encoder and the decoder walk the same code; Io says which direction the bins go. In the
+// encoder, a value argument is the value to send and the return value echoes it; in the
+// decoder the argument is ignored and the decoded value is returned.
+struct EncoderIo {
+  static constexpr bool kEncoding = true;
+  BinEncoder coder;
+  int Bit(int bit, BinModel& model) {
+    coder.Encode(bit, model);
+    return bit;
+  }
+  int64_t Signed(int64_t value, SignedCoder& c) {
+    c.Encode(coder, value);
+    return value;
+  }
+  uint64_t Unsigned(uint64_t value, UnsignedCoder& c) {
+    c.Encode(coder, value);
+    return value;
+  }
+  bool failed() const { return false; }
+};
+
+struct DecoderIo {
+  static constexpr bool kEncoding = false;
+  BinDecoder coder;
+  int Bit(int, BinModel& model) { return coder.Decode(model); }
+  int64_t Signed(int64_t, SignedCoder& c) { return c.Decode(coder); }
+  uint64_t Unsigned(uint64_t, UnsignedCoder& c) { return c.Decode(coder); }
+  bool failed() const { return coder.failed(); }
+};
+
+// A value in [0, count) as a truncated unary code, bin i with models[min(i, size - 1)].
+template <class Io, size_t N>
+size_t CodeIndex(Io& io, std::array<BinModel, N>& models, size_t count, size_t value) {
+  size_t i = 0;
+  while (i + 1 < count && io.Bit(value > i ? 1 : 0, models[std::min(i, N - 1)])) ++i;
+  return i;
+}
+
+// The set {0..n-1} minus removed members, with ranks (a Fenwick tree of presence bits).
+class RankSet {
+ public:
+  explicit RankSet(int64_t n) : tree_(n + 1, 0), size_(n) {
+    for (int64_t i = 1; i <= n; ++i) tree_[i] = i & -i;
+    while ((int64_t{1} << (log_ + 1)) <= n) ++log_;
+  }
+  void Remove(int64_t i) {
+    --size_;
+    for (++i; i < static_cast<int64_t>(tree_.size()); i += i & -i) --tree_[i];
+  }
+  // Members < i.
+  int64_t Rank(int64_t i) const {
+    int64_t r = 0;
+    for (; i > 0; i -= i & -i) r += tree_[i];
+    return r;
+  }
+  // The member of rank k (precondition 0 <= k < size()).
+  int64_t Select(int64_t k) const {
+    int64_t pos = 0;
+    for (int b = log_; b >= 0; --b) {
+      const int64_t next = pos + (int64_t{1} << b);
+      if (next < static_cast<int64_t>(tree_.size()) && tree_[next] <= k) {
+        pos = next;
+        k -= tree_[next];
+      }
+    }
+    return pos;
+  }
+  int64_t size() const { return size_; }
+
+ private:
+  std::vector<int64_t> tree_;
+  int64_t size_;
+  int log_ = 0;
+};
+
+// A member of `set` sent as a signed rank relative to `base`; -1 for an impossible rank.
+template <class Io>
+int64_t CodeRanked(Io& io, SignedCoder& coder, const RankSet& set, int64_t base, int64_t value) {
+  const int64_t base_rank = set.Rank(base);
+  const int64_t rank =
+      base_rank + io.Signed(Io::kEncoding ? set.Rank(value) - base_rank : 0, coder);
+  if (rank < 0 || rank >= set.size()) return -1;
+  return set.Select(rank);
+}
+
+// Neighbours of each point (CSR, sorted, no repeats).
+struct PointGraph {
+  std::vector<int64_t> offset;
+  std::vector<int32_t> list;
+};
+
+PointGraph BuildPointGraph(int64_t point_count, std::span<const Triangle> triangles) {
+  std::vector<std::vector<int32_t>> lists(point_count);
+  for (const Triangle& t : triangles) {
+    for (int k = 0; k < 3; ++k) {
+      lists[t[k]].push_back(t[(k + 1) % 3]);
+      lists[t[k]].push_back(t[(k + 2) % 3]);
+    }
+  }
+  PointGraph g;
+  g.offset.assign(point_count + 1, 0);
+  for (int64_t p = 0; p < point_count; ++p) {
+    std::sort(lists[p].begin(), lists[p].end());
+    lists[p].erase(std::unique(lists[p].begin(), lists[p].end()), lists[p].end());
+    g.offset[p + 1] = g.offset[p] + static_cast<int64_t>(lists[p].size());
+    g.list.insert(g.list.end(), lists[p].begin(), lists[p].end());
+  }
+  return g;
+}
+
+struct VertexModels {
+  std::array<std::array<BinModel, kVertexCandidates + 1>, 2> index;  // [has visited neighbour]
+  SignedCoder escape{16, 2};
+};
+
+// The input vertex of every point (orig: filled by the encoder, produced by the decoder).
+template <class Io>
+Status CodeVertexMap(Io& io, const PointGraph& graph, std::vector<int32_t>& orig) {
+  const int64_t n = static_cast<int64_t>(orig.size());
+  RankSet free_labels(n);
+  std::vector<uint8_t> taken(n, 0);
+  VertexModels models;
+  std::vector<int64_t> candidates;
+  for (int64_t d = 0; d < n; ++d) {
+    int64_t latest = -1;  // latest visited neighbour (the list is sorted: the last one < d)
+    candidates.clear();
+    for (int64_t i = graph.offset[d + 1] - 1; i >= graph.offset[d]; --i) {
+      const int32_t m = graph.list[i];
+      if (m >= d) continue;
+      if (latest < 0) latest = m;
+      for (const int64_t c : {int64_t{orig[m]} + 1, int64_t{orig[m]} - 1}) {
+        if (c >= 0 && c < n && !taken[c] && candidates.size() < kVertexCandidates &&
+            std::find(candidates.begin(), candidates.end(), c) == candidates.end()) {
+          candidates.push_back(c);
+        }
+      }
+    }
+    const int64_t base = std::clamp<int64_t>(
+        latest >= 0 ? orig[latest] + 1 : (d > 0 ? orig[d - 1] + 1 : 0), 0, n - 1);
+    size_t wanted = candidates.size();
+    if constexpr (Io::kEncoding) {
+      wanted = std::find(candidates.begin(), candidates.end(), orig[d]) - candidates.begin();
+    }
+    const size_t index =
+        CodeIndex(io, models.index[latest >= 0 ? 1 : 0], candidates.size() + 1, wanted);
+    const int64_t o = index < candidates.size()
+                          ? candidates[index]
+                          : CodeRanked(io, models.escape, free_labels, base, orig[d]);
+    if (io.failed() || o < 0 || taken[o]) {
+      return CorruptDataError("key frame: vertex order is invalid at decoded vertex " +
+                              std::to_string(d));
+    }
+    orig[d] = static_cast<int32_t>(o);
+    taken[o] = 1;
+    free_labels.Remove(o);
+  }
+  return Status::Ok();
+}
+
+// Triangles sharing an edge with each triangle (CSR, by edge, then by triangle index).
+struct TriangleGraph {
+  std::vector<int64_t> offset;
+  std::vector<int32_t> list;
+};
+
+TriangleGraph BuildTriangleGraph(std::span<const Triangle> mapped,
+                                 const IncidentTriangles& incident) {
+  TriangleGraph g;
+  g.offset.assign(mapped.size() + 1, 0);
+  for (size_t j = 0; j < mapped.size(); ++j) {
+    for (int k = 0; k < 3; ++k) {
+      const int32_t u = mapped[j][k], v = mapped[j][(k + 1) % 3];
+      for (int64_t i = incident.offset[u]; i < incident.offset[u + 1]; ++i) {
+        const int32_t other = incident.list[i];
+        const Triangle& t = mapped[other];
+        if (other != static_cast<int32_t>(j) && (t[0] == v || t[1] == v || t[2] == v))
+          g.list.push_back(other);
+      }
+    }
+    g.offset[j + 1] = static_cast<int64_t>(g.list.size());
+  }
+  return g;
+}
+
+struct TriangleModels {
+  std::array<BinModel, kTriangleCandidates + 1> index;
+  std::array<std::array<BinModel, 2>, 2> rotation;  // [shares the previous first corner]
+  SignedCoder corner{16, 2};
+  UnsignedCoder local{8, 0};
+};
+
+struct TriangleWalk {
+  std::span<const Triangle> mapped;
+  const IncidentTriangles& incident;
+  const TriangleGraph& graph;
+  std::vector<uint8_t> used;
+  std::vector<int32_t> remaining;  // unused triangles around each vertex
+  RankSet open;                    // vertices with remaining > 0
+  std::vector<int32_t> chosen;     // decoded triangle of each input triangle so far
+};
+
+void CollectTriangleCandidates(const TriangleWalk& w, size_t t, std::vector<int32_t>& out) {
+  out.clear();
+  for (int back = 1; back <= kRecentTriangles && static_cast<size_t>(back) <= t; ++back) {
+    const int32_t j = w.chosen[t - back];
+    for (int64_t i = w.graph.offset[j]; i < w.graph.offset[j + 1]; ++i) {
+      const int32_t c = w.graph.list[i];
+      if (!w.used[c] && std::find(out.begin(), out.end(), c) == out.end()) out.push_back(c);
+      if (out.size() == kTriangleCandidates) return;
+    }
+  }
+}
+
+// Corners of `t` in predicted order of being the first: the previous first corner, the
+// previous triangle's other corners, then the rest; ties by label.
+std::array<int32_t, 3> PredictedCorners(const Triangle& t, const Triangle* previous) {
+  auto priority = [&](int32_t v) {
+    if (!previous) return 2;
+    if (v == (*previous)[0]) return 0;
+    return v == (*previous)[1] || v == (*previous)[2] ? 1 : 2;
+  };
+  std::array<int32_t, 3> c = t;
+  std::sort(c.begin(), c.end(), [&](int32_t a, int32_t b) {
+    return priority(a) != priority(b) ? priority(a) < priority(b) : a < b;
+  });
+  return c;
+}
+
+// The escape: first corner a, then the triangle's rank among the unused ones around a.
+template <class Io>
+int32_t CodeEscapedTriangle(Io& io, TriangleWalk& w, TriangleModels& m, int32_t previous_corner,
+                            const Triangle& wanted, int32_t wanted_j, int32_t* corner) {
+  const int64_t a = CodeRanked(io, m.corner, w.open, previous_corner, wanted[0]);
+  if (a < 0) return -1;
+  uint64_t local = 0;
+  if constexpr (Io::kEncoding) {
+    for (int64_t i = w.incident.offset[a]; w.incident.list[i] != wanted_j; ++i)
+      local += w.used[w.incident.list[i]] ? 0 : 1;
+  }
+  local = io.Unsigned(local, m.local);
+  *corner = static_cast<int32_t>(a);
+  for (int64_t i = w.incident.offset[a]; i < w.incident.offset[a + 1]; ++i) {
+    if (!w.used[w.incident.list[i]] && local-- == 0) return w.incident.list[i];
+  }
+  return -1;
+}
+
+// The input triangles in order and rotation (`input`: read by the encoder, written by the
+// decoder; `wanted_of_input`: the encoder's match of input to decoded triangles).
+template <class Io>
+Status CodeTriangleOrder(Io& io, TriangleWalk& w, std::span<const int32_t> wanted_of_input,
+                         std::vector<Triangle>& input) {
+  TriangleModels m;
+  std::vector<int32_t> candidates;
+  int32_t previous_corner = 0;
+  for (size_t t = 0; t < input.size(); ++t) {
+    CollectTriangleCandidates(w, t, candidates);
+    const int32_t wanted_j = Io::kEncoding ? wanted_of_input[t] : -1;
+    const size_t wanted =
+        std::find(candidates.begin(), candidates.end(), wanted_j) - candidates.begin();
+    const size_t index = CodeIndex(io, m.index, candidates.size() + 1, wanted);
+    const Triangle* previous = t > 0 ? &input[t - 1] : nullptr;
+    int32_t j = -1, a = -1;
+    if (index < candidates.size()) {
+      j = candidates[index];
+      const std::array<int32_t, 3> order = PredictedCorners(w.mapped[j], previous);
+      const bool shares =
+          previous && std::find(order.begin(), order.end(), (*previous)[0]) != order.end();
+      const size_t rank =
+          std::find(order.begin(), order.end(), Io::kEncoding ? input[t][0] : -1) - order.begin();
+      a = order[std::min<size_t>(CodeIndex(io, m.rotation[shares ? 1 : 0], 3, rank), 2)];
+    } else {
+      j = CodeEscapedTriangle(io, w, m, previous_corner, Io::kEncoding ? input[t] : Triangle{},
+                              wanted_j, &a);
+    }
+    if (io.failed() || j < 0 || w.used[j]) {
+      return CorruptDataError("key frame: triangle order is invalid at triangle " +
+                              std::to_string(t));
+    }
+    const Triangle rotated = StartingAt(w.mapped[j], a);
+    if constexpr (Io::kEncoding) {
+      if (rotated != input[t]) return InternalError("key frame: triangle order does not match");
+    } else {
+      input[t] = rotated;
+    }
+    w.used[j] = 1;
+    w.chosen.push_back(j);
+    previous_corner = a;
+    for (const int32_t v : w.mapped[j]) {
+      if (--w.remaining[v] == 0) w.open.Remove(v);
+    }
+  }
+  return Status::Ok();
+}
+
+struct TriangleSetup {
+  IncidentTriangles incident;
+  TriangleGraph graph;
+};
+
+StatusOr<TriangleSetup> SetUpTriangles(std::span<const Triangle> mapped, int64_t vertex_count) {
+  TriangleSetup s;
+  if (!BuildIncidentTriangles(vertex_count, mapped, &s.incident, kMaxContextIncidentTriangles)) {
+    return UnsupportedError("key frame: a vertex has more than " +
+                            std::to_string(kMaxContextIncidentTriangles) + " triangles");
+  }
+  s.graph = BuildTriangleGraph(mapped, s.incident);
+  return s;
+}
+
+TriangleWalk StartWalk(std::span<const Triangle> mapped, const TriangleSetup& s,
+                       int64_t vertex_count) {
+  TriangleWalk w{mapped,
+                 s.incident,
+                 s.graph,
+                 std::vector<uint8_t>(mapped.size(), 0),
+                 std::vector<int32_t>(vertex_count, 0),
+                 RankSet(vertex_count),
+                 {}};
+  for (int64_t v = 0; v < vertex_count; ++v) {
+    w.remaining[v] = static_cast<int32_t>(s.incident.offset[v + 1] - s.incident.offset[v]);
+    if (w.remaining[v] == 0) w.open.Remove(v);
+  }
+  w.chosen.reserve(mapped.size());
+  return w;
+}
+
+}  // namespace
+
+StatusOr<std::vector<uint8_t>> EncodeContextOrder(const DracoArrays& decoded, int32_t vertex_count,
+                                                  std::span<const Triangle> input,
+                                                  ContextOrderSizes* sizes) {
+  if (decoded.point_count != vertex_count ||
+      decoded.tags.size() != static_cast<size_t>(vertex_count))
+    return UnsupportedError("key frame: edgebreaker split vertices");
+  EncoderIo vertex_io;
+  std::vector<int32_t> orig = decoded.tags;
+  FAMC_RETURN_IF_ERROR(
+      CodeVertexMap(vertex_io, BuildPointGraph(vertex_count, decoded.triangles), orig));
+  const std::vector<Triangle> mapped = Relabelled(decoded.triangles, decoded.tags);
+  FAMC_ASSIGN_OR_RETURN(const std::vector<int32_t> wanted, MatchInputTriangles(mapped, input));
+  FAMC_ASSIGN_OR_RETURN(const TriangleSetup setup, SetUpTriangles(mapped, vertex_count));
+  TriangleWalk walk = StartWalk(mapped, setup, vertex_count);
+  EncoderIo triangle_io;
+  std::vector<Triangle> input_copy(input.begin(), input.end());
+  FAMC_RETURN_IF_ERROR(CodeTriangleOrder(triangle_io, walk, wanted, input_copy));
+  const std::vector<uint8_t> vertex_bytes = vertex_io.coder.Finish();
+  const std::vector<uint8_t> triangle_bytes = triangle_io.coder.Finish();
+  ByteWriter writer;
+  writer.PutVarint(vertex_bytes.size());
+  writer.PutBytes(vertex_bytes);
+  if (sizes) sizes->vertex_bytes = static_cast<int64_t>(writer.size());
+  writer.PutBytes(triangle_bytes);
+  if (sizes) sizes->triangle_bytes = static_cast<int64_t>(triangle_bytes.size());
+  return writer.Take();
+}
+
+StatusOr<ContextOrderSizes> PeekContextOrderSizes(std::span<const uint8_t> block) {
+  ByteReader reader(block, "key frame order");
+  FAMC_ASSIGN_OR_RETURN(const uint64_t vertex_size, reader.GetVarint());
+  if (vertex_size > reader.remaining())
+    return reader.Error("vertex stream claims " + std::to_string(vertex_size) + " bytes");
+  ContextOrderSizes sizes;
+  sizes.vertex_bytes = static_cast<int64_t>(reader.offset() + vertex_size);
+  sizes.triangle_bytes = static_cast<int64_t>(block.size()) - sizes.vertex_bytes;
+  return sizes;
+}
+
+Status DecodeContextOrder(std::span<const uint8_t> block, const DracoArrays& decoded,
+                          DecodedKeyFrame& out) {
+  const int64_t vertex_count = out.vertex_count;
+  if (decoded.point_count != vertex_count)
+    return CorruptDataError("key frame: the Draco point count differs from the vertex count");
+  ByteReader reader(block, "key frame order");
+  FAMC_ASSIGN_OR_RETURN(const uint64_t vertex_size, reader.GetVarint());
+  if (vertex_size > reader.remaining())
+    return reader.Error("vertex stream claims " + std::to_string(vertex_size) + " bytes");
+  FAMC_ASSIGN_OR_RETURN(const std::span<const uint8_t> vertex_bytes, reader.GetBytes(vertex_size));
+  DecoderIo vertex_io{BinDecoder(vertex_bytes)};
+  std::vector<int32_t> orig(vertex_count, -1);
+  FAMC_RETURN_IF_ERROR(
+      CodeVertexMap(vertex_io, BuildPointGraph(vertex_count, decoded.triangles), orig));
+  const std::vector<Triangle> mapped = Relabelled(decoded.triangles, orig);
+  auto setup = SetUpTriangles(mapped, vertex_count);
+  if (!setup.ok()) return CorruptDataError(setup.status().message());
+  TriangleWalk walk = StartWalk(mapped, *setup, vertex_count);
+  DecoderIo triangle_io{BinDecoder(block.subspan(reader.offset()))};
+  out.triangles.assign(mapped.size(), Triangle{});
+  FAMC_RETURN_IF_ERROR(CodeTriangleOrder(triangle_io, walk, {}, out.triangles));
+  out.positions.assign(static_cast<size_t>(vertex_count) * 3, 0.0f);
+  for (int64_t d = 0; d < vertex_count; ++d) {
+    std::memcpy(&out.positions[static_cast<size_t>(orig[d]) * 3], &decoded.positions[d * 3],
+                sizeof(float) * 3);
+  }
+  return Status::Ok();
+}
+
+}  // namespace famc

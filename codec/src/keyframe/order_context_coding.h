@@ -1,0 +1,59 @@
+// order_context_coding.h: the side information of the kEdgebreakerContext key-frame variant
+// (internal header): the input's vertex order, triangle order and corner rotation relative to
+// Draco's edgebreaker decode, coded with the project's CABAC (entropy/cabac.h).
+//
+// Applies when edgebreaker split no vertex (Draco's point count equals the vertex count) and no
+// vertex lies on more than kMaxContextIncidentTriangles triangles; the encoder falls back to
+// kEdgebreaker (order_side_info.h) otherwise.
+//
+// Vertices, in Draco's point order d: the candidates are orig(n) + 1 and orig(n) - 1 for the
+// already visited neighbours n of d (latest first), skipping labels already taken; the coder
+// sends the candidate's index, or an escape and then the signed rank, among the labels not yet
+// taken, of orig(d) relative to orig(latest neighbour) + 1.
+// Triangles, in input order: the candidates are the unused triangles sharing an edge with one of
+// the last kRecentTriangles input triangles (latest first). A hit sends the index and the rank
+// of its first corner in a predicted corner order (the previous triangle's first corner first,
+// then its other corners, then by label); an escape sends the first corner as a signed rank
+// among the vertices that still have unused triangles, relative to the previous first corner,
+// and the triangle's index among the unused triangles around that corner.
+//
+// Block layout: varint size of the vertex stream, the vertex stream, the triangle stream (two
+// CABAC streams). Reentrant.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "famc/animation.h"
+#include "famc/status.h"
+#include "keyframe/draco_bridge.h"
+#include "keyframe/keyframe_codec.h"
+
+namespace famc {
+
+// Bounds the decoder's candidate scans (each a few hundred steps at most).
+inline constexpr int64_t kMaxContextIncidentTriangles = 64;
+
+struct ContextOrderSizes {
+  int64_t vertex_bytes = 0;    // the vertex-map stream (and its size varint)
+  int64_t triangle_bytes = 0;  // the triangle-order stream
+};
+
+// Encoder. `decoded`: the edgebreaker decode with `tags` = the input vertex of each point.
+// kUnsupported when the variant does not apply (split vertices, too many incident triangles);
+// kInternal when `decoded` is not a relabelling of `input`.
+StatusOr<std::vector<uint8_t>> EncodeContextOrder(const DracoArrays& decoded, int32_t vertex_count,
+                                                  std::span<const Triangle> input,
+                                                  ContextOrderSizes* sizes);
+
+// Decoder: the input's vertex order and triangle list from the untagged decode into `out`
+// (out.vertex_count set by the caller, equal to decoded.point_count). kCorruptData for any
+// inconsistent value; the work is bounded by the counts (never by the bytes' values).
+Status DecodeContextOrder(std::span<const uint8_t> block, const DracoArrays& decoded,
+                          DecodedKeyFrame& out);
+
+// Byte sizes of the two streams of a block, read without decoding (for read-outs).
+StatusOr<ContextOrderSizes> PeekContextOrderSizes(std::span<const uint8_t> block);
+
+}  // namespace famc
