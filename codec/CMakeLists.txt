@@ -28,7 +28,8 @@ target_sources(famc_codec PRIVATE  # residuals/
 target_sources(famc_codec PRIVATE  # pipeline/
   src/pipeline/decoder.cpp src/pipeline/encoder.cpp src/pipeline/encoder_stages.cpp
   src/pipeline/option_table.cpp src/pipeline/option_values.cpp src/pipeline/options.cpp
-  src/pipeline/segment_decoder.cpp src/pipeline/stream_parts.cpp)
+  src/pipeline/segment_decoder.cpp src/pipeline/stream_parts.cpp
+  src/pipeline/vertex_order.cpp)
 target_sources(famc_codec PRIVATE  # io/
   src/io/io_folder.cpp src/io/io_mesh_common.cpp src/io/io_obj.cpp src/io/io_off.cpp
   src/io/io_ply.cpp src/io/io_pointcache.cpp src/io/io_read.cpp src/io/io_write.cpp

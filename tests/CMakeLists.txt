@@ -42,7 +42,7 @@ set(FAMC_CODEC_TEST_SOURCES
   codec/metrics_kg_test.cpp codec/metrics_mesh_edges_test.cpp codec/metrics_sted_test.cpp
   codec/option_table_test.cpp codec/rate_control_test.cpp codec/rd_curve_test.cpp codec/regressions_test.cpp
   codec/roundtrip_shared_test.cpp codec/segmentation_test.cpp codec/stream_header_test.cpp codec/test_data_policy_test.cpp
-  codec/virtual_edges_test.cpp)
+  codec/vertex_order_test.cpp codec/virtual_edges_test.cpp)
 foreach(src ${FAMC_CODEC_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})

@@ -122,7 +122,55 @@ nlohmann::json StreamOptionsJson(const StreamInfo& i) {
     if (spec.in_stream_header) out[spec.key] = OptionValueJson(spec.get(o));
   return out;
 }
+const char* KeyFrameVariantName(int variant) {
+  switch (variant) {
+    case 0:
+      return "sequential";
+    case 1:
+      return "edgebreaker+symbol-order";
+    case 2:
+      return "edgebreaker+context-order";
+    case 3:
+      return "edgebreaker, codec order";
+    default:
+      return "unknown";
+  }
+}
+
+nlohmann::json KeyFrameJson(const StreamInfo& i) {
+  const KeyFrameInfo& k = i.key_frame;
+  const double v = i.vertex_count;
+  auto bpv = [v](uint64_t bytes) { return 8.0 * bytes / v; };
+  return {{"variant", k.variant},
+          {"variant_name", KeyFrameVariantName(k.variant)},
+          {"vertex_order", k.vertex_order == VertexOrder::kCodec ? "codec" : "keep"},
+          {"bytes", i.chunk_bytes.key_frame},
+          {"draco_bytes", k.draco_bytes},
+          {"order_bytes", k.order_bytes},
+          {"order_vertex_bytes", k.order_vertex_bytes},
+          {"order_triangle_bytes", k.order_triangle_bytes},
+          {"bpv", bpv(i.chunk_bytes.key_frame)},
+          {"draco_bpv", bpv(k.draco_bytes)},
+          {"order_bpv", bpv(k.order_bytes)}};
+}
 }  // namespace
+
+static std::string KeyFrameText(const StreamInfo& i) {
+  const KeyFrameInfo& k = i.key_frame;
+  const double v = i.vertex_count;
+  auto bpv = [v](uint64_t bytes) { return 8.0 * bytes / v; };
+  char buf[512];
+  std::snprintf(
+      buf, sizeof buf,
+      "key frame    %s, vertex order %s: %.2f bits/vertex\n"
+      "  draco (connectivity + positions) %8llu  %6.2f bpv\n"
+      "  order (vertices %llu, triangles %llu) %8llu  %6.2f bpv\n",
+      KeyFrameVariantName(k.variant), k.vertex_order == VertexOrder::kCodec ? "codec" : "keep",
+      bpv(i.chunk_bytes.key_frame), (unsigned long long)k.draco_bytes, bpv(k.draco_bytes),
+      (unsigned long long)k.order_vertex_bytes, (unsigned long long)k.order_triangle_bytes,
+      (unsigned long long)k.order_bytes, bpv(k.order_bytes));
+  return buf;
+}
 
 nlohmann::json StreamInfoJson(const StreamInfo& i) {
   return {{"version", i.version},
@@ -138,7 +186,8 @@ nlohmann::json StreamInfoJson(const StreamInfo& i) {
           {"improvements", ImprovementsToString(i.improvements)},
           {"bytes", i.total_bytes},
           {"bpfv", 8.0 * i.total_bytes / (double(i.vertex_count) * i.frame_count)},
-          {"bytes_per_chunk", ChunkBytesJson(i.chunk_bytes)}};
+          {"bytes_per_chunk", ChunkBytesJson(i.chunk_bytes)},
+          {"key_frame", KeyFrameJson(i)}};
 }
 
 std::string StreamInfoText(const StreamInfo& i) {
@@ -165,7 +214,7 @@ std::string StreamInfoText(const StreamInfo& i) {
                 (unsigned long long)b.virtual_edges, pct(b.virtual_edges),
                 (unsigned long long)b.transforms, pct(b.transforms), (unsigned long long)b.weights,
                 pct(b.weights), (unsigned long long)b.residuals, pct(b.residuals));
-  return buf;
+  return buf + KeyFrameText(i);
 }
 
 }  // namespace famc::cli

@@ -1,7 +1,9 @@
 // `famc eval ORIGINAL DECODED [--mesh PATH] [--fps N] [--animation A] [--json]
 // [--per-frame FILE.csv]`: distortion of a
 // decoded animation against its original (KG, STED with its spatial and temporal parts, max and
-// RMS vertex error relative to the original's bounding-box diagonal).
+// RMS vertex error relative to the original's bounding-box diagonal). A decoded animation in the
+// codec's vertex order (`famc encode --vertex-order codec`) is mapped back to the original's
+// order first (famc/vertex_order.h: AlignToOriginal).
 #include <cstdio>
 #include <functional>
 #include <iostream>
@@ -16,6 +18,7 @@
 #include "famc/file_util.h"
 #include "famc/io.h"
 #include "famc/metrics.h"
+#include "famc/vertex_order.h"
 
 namespace famc::cli {
 namespace {
@@ -81,8 +84,11 @@ int RunEval(const EvalArgs& args) {
   decoded_options.mesh_path = args.read.mesh;
   StatusOr<Animation> decoded = ReadNamed(args.decoded, decoded_options, "decoded");
   if (!decoded.ok()) return FailEval(decoded.status());
+  // A decode of a `--vertex-order codec` stream comes in the codec's vertex order.
+  StatusOr<Animation> aligned = AlignToOriginal(*original, *decoded);
+  if (!aligned.ok()) return FailEval(aligned.status().WithContext("decoded " + args.decoded));
   const bool with_frames = !args.per_frame_csv.empty();
-  StatusOr<ErrorAnalysis> analysis = AnalyzeError(*original, *decoded, {}, with_frames, false);
+  StatusOr<ErrorAnalysis> analysis = AnalyzeError(*original, *aligned, {}, with_frames, false);
   if (!analysis.ok()) return FailEval(analysis.status());
   if (with_frames) {
     if (Status s = WritePerFrameCsv(args.per_frame_csv, analysis->frames); !s.ok())

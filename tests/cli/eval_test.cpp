@@ -15,6 +15,8 @@
 #include <vector>
 
 #include "cli_runner.h"
+#include "famc/io.h"
+#include "synthetic.h"
 #include "test_data.h"
 
 namespace {
@@ -108,6 +110,36 @@ TEST_F(EvalCliTest, HumanOutputNamesEveryMeasure) {
   for (const char* label : {"KG", "STED ", "STED_s", "STED_t", "max", "RMS"})
     EXPECT_NE(r.out.find(label), std::string::npos) << label << " in\n" << r.out;
 }
+
+// `--vertex-order codec` decodes in the codec's vertex order; eval maps it back, so a high-bit
+// round trip measures as small an error as with the order kept. info names the order.
+class EvalVertexOrderTest : public EvalCliTest,
+                            public ::testing::WithParamInterface<const char*> {};
+
+// The bundled sample makes Draco split vertices (the codec then keeps the order), so these use
+// a wavy sheet, which it does not split.
+TEST_P(EvalVertexOrderTest, HighBitRoundTripGivesSmallKg) {
+  const std::string order = GetParam();
+  const fs::path input = dir_ / "sheet.pc2", stream = dir_ / "s.famc", decoded = dir_ / "d.pc2";
+  ASSERT_TRUE(famc::WritePc2(famc::testing::WavySheet(16, 12, false), input).ok());
+  ASSERT_TRUE(
+      famc::WriteMeshFrame(famc::testing::WavySheet(16, 12, false), 0, dir_ / "sheet.obj").ok());
+  CliResult r = RunFamc("encode " + Quoted(input) + " -q --qt 16 --qw 12 --qr 16 --key-bits 20" +
+                        " --vertex-order " + order + " -o " + Quoted(stream));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = RunFamc("info " + Quoted(stream) + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto info = nlohmann::json::parse(r.out);
+  EXPECT_EQ(info["key_frame"]["vertex_order"], order);
+  EXPECT_EQ(info["key_frame"]["order_bytes"].get<int>() == 0, order == "codec");
+  r = RunFamc("decode -q " + Quoted(stream) + " --format pc2 -o " + Quoted(decoded));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = RunFamc("eval " + Quoted(input) + " " + Quoted(decoded) + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_LT(nlohmann::json::parse(r.out)["kg"].get<double>(), 0.01);
+}
+
+INSTANTIATE_TEST_SUITE_P(Orders, EvalVertexOrderTest, ::testing::Values("keep", "codec"));
 
 TEST_F(EvalCliTest, MissingInputFailsWithMessage) {
   const CliResult r = RunFamc("eval " + Quoted(sample_) + " " + Quoted(dir_ / "missing.pc2"));

@@ -43,6 +43,8 @@ constexpr OptionRow kOptionRows[] = {
     {"qr", [](EncoderOptions& o) { o.qr = 5; }, FirstStage::kResiduals},
     {"key_position_bits", [](EncoderOptions& o) { o.key_position_bits = 10; },
      FirstStage::kKeyFrame},
+    {"vertex_order", [](EncoderOptions& o) { o.vertex_order = VertexOrder::kCodec; },
+     FirstStage::kKeyFrame},
     {"threshold", [](EncoderOptions& o) { o.threshold *= 4; }, FirstStage::kSegmentation},
     {"target_clusters", [](EncoderOptions& o) { o.target_clusters = 6; },
      FirstStage::kSegmentation},

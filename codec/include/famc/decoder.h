@@ -54,6 +54,18 @@ struct ChunkBytes {
   }
 };
 
+// The key-frame chunk's coding: how it keeps the order, and its parts in bytes.
+struct KeyFrameInfo {
+  // 0 Draco sequential (order kept by Draco), 1 edgebreaker + symbol-coded order, 2 edgebreaker
+  // + context-coded order (CABAC), 3 edgebreaker in the codec's order (no order information).
+  int variant = 0;
+  VertexOrder vertex_order = VertexOrder::kKeep;  // kCodec for variant 3
+  uint64_t draco_bytes = 0;           // connectivity + frame-0 positions (one Draco stream)
+  uint64_t order_bytes = 0;           // order side information (variants 1 and 2)
+  uint64_t order_vertex_bytes = 0;    // variant 2: vertex order, of order_bytes
+  uint64_t order_triangle_bytes = 0;  // variant 2: triangle order and corners, of order_bytes
+};
+
 // What the header says, plus the chunk table's byte counts.
 struct StreamInfo {
   uint16_t version = 0;
@@ -75,6 +87,9 @@ struct StreamInfo {
   Improvements improvements;
   ChunkBytes chunk_bytes;
   uint64_t total_bytes = 0;
+  // From the key-frame chunk (the decoded animation is in the codec's vertex order when
+  // key_frame.vertex_order is kCodec; see famc/vertex_order.h).
+  KeyFrameInfo key_frame;
 };
 
 // Per-vertex skinning weights in CSR form: vertex v uses clusters

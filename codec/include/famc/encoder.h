@@ -45,11 +45,17 @@ struct StageRuns {
 struct EncodeResult {
   std::vector<uint8_t> bytes;  // the .famc stream
   EncodeStats stats;
-  // The encoder's own reconstruction (closed loop): bit-identical to Decode(bytes).animation.
+  // The encoder's own reconstruction (closed loop): bit-identical to Decode(bytes).animation,
+  // always in the input's vertex order and with its triangles (in codec order, Decode returns
+  // the same vertices renumbered: decoded vertex d is input vertex input_of_coded[d]).
   Animation reconstruction;
-  // What Decode(bytes) gives too: the cluster id per vertex and the decoded skinning weights.
+  // What Decode(bytes) gives too (in the input's vertex order as above): the cluster id per
+  // vertex and the decoded skinning weights.
   std::vector<int32_t> partition;
   VertexWeights weights;
+  // Codec order only (EncoderOptions::vertex_order = kCodec and the codec could apply it): the
+  // input vertex of each decoded vertex; empty when the stream keeps the input's order.
+  std::vector<int32_t> input_of_coded;
 };
 
 class Encoder {

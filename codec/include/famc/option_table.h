@@ -47,7 +47,8 @@ struct OptionSpec {
   std::span<const OptionChoice> choices = {};  // kEnum: indexed by the enum's value
   bool changes_stream = true;                  // false: the bytes never depend on it (threads)
   // The stream's header records the value (famc info's "stream_options"); false for the
-  // encoder-side choices and for segment_frames, whose header field is the effective length.
+  // encoder-side choices, for segment_frames, whose header field is the effective length, and
+  // for vertex_order, whose effective value the key-frame chunk records (StreamInfo::key_frame).
   bool in_stream_header = true;
   const char* zero_label = nullptr;  // the GUI's text for the value 0, or null
   const char* example = nullptr;     // a valid value other than the default, as text

@@ -76,6 +76,19 @@ inline constexpr OptionChoice kResidualModeChoices[] = {
     {"temporal", "Temporal DPCM", "closed-loop previous-frame prediction, dead-zone quantiser",
      "dpcm"},
 };
+// The key frame's vertex and triangle order (issue 18).
+enum class VertexOrder : uint8_t {
+  kKeep = 0,  // the decoder returns the input's vertex order, triangle order and corners
+  kCodec =
+      1,  // the codec's (Draco edgebreaker's) order, no side information; see famc/vertex_order.h
+};
+inline constexpr OptionChoice kVertexOrderChoices[] = {
+    {"keep", "Keep the input's order", "the decoder returns the input's vertex and triangle order"},
+    {"codec", "Codec's order (smaller)",
+     "the decoded animation comes in Draco edgebreaker's vertex and triangle order (no side "
+     "information); famc eval maps it back"},
+};
+
 // The name of kResidualModeChoices ("dct", "temporal"; "unknown" outside the array) and its
 // inverse (the alias "dpcm" too); InvalidArgument listing the names for any other text.
 StatusOr<ResidualMode> ParseResidualMode(const std::string& text);
@@ -90,6 +103,8 @@ struct EncoderOptions {
   int qw = 8;
   int qr = 8;
   int key_position_bits = 14;
+  // kCodec applies where edgebreaker applies and splits no vertex (else the order is kept).
+  VertexOrder vertex_order = VertexOrder::kKeep;
 
   // Segmentation: stop when the cheapest collapse's relative RMS cost exceeds `threshold`, or,
   // when target_clusters > 0, when that many clusters remain.

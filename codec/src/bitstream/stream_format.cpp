@@ -6,6 +6,7 @@
 
 #include "bitstream/byte_io.h"
 #include "famc/option_table.h"
+#include "keyframe/keyframe_codec.h"
 
 namespace famc {
 
@@ -153,9 +154,19 @@ StreamInfo MakeStreamInfo(const StreamHeader& h, const ContainerView& container,
   for (const ChunkView& c : container.chunks) {
     const uint64_t n = c.payload.size();
     payload += n;
-    if (c.tag == kTagKeyFrame)
+    if (c.tag == kTagKeyFrame) {
       b.key_frame += n;
-    else if (c.tag == kTagPartition)
+      if (auto parts = PeekKeyFrameParts(c.payload); parts.ok()) {
+        KeyFrameInfo& k = info.key_frame;
+        k.variant = static_cast<int>(parts->variant);
+        k.vertex_order = parts->variant == KeyFrameVariant::kCodecOrder ? VertexOrder::kCodec
+                                                                        : VertexOrder::kKeep;
+        k.draco_bytes = static_cast<uint64_t>(parts->draco_bytes);
+        k.order_bytes = static_cast<uint64_t>(parts->order_bytes);
+        k.order_vertex_bytes = static_cast<uint64_t>(parts->order_vertex_bytes);
+        k.order_triangle_bytes = static_cast<uint64_t>(parts->order_triangle_bytes);
+      }
+    } else if (c.tag == kTagPartition)
       b.partition += n;
     else if (c.tag == kTagVirtualEdges)
       b.virtual_edges += n;

@@ -11,6 +11,10 @@
 //   - kEdgebreakerContext: the same Draco stream, with the order predicted from the decoded
 //     mesh (neighbours' input indices, triangles adjacent to the previous ones) and coded with
 //     the project's CABAC (order_context_coding.h). Needs edgebreaker to split no vertex.
+// With KeyFrameOptions::codec_order the order is not kept (as Draco does):
+//   - kCodecOrder: the edgebreaker stream alone; the decoder returns Draco's vertex order and
+//     triangle list, and the encoder reports the map to the input (input_of_coded). Needs
+//     edgebreaker to apply and to split no vertex; otherwise the encoder keeps the order as above.
 // Edgebreaker is only tried when there are triangles, none repeats an index and every vertex is
 // used, and it is only kept when a full decode reproduces the input exactly. A mesh without
 // triangles uses kSequential with a Draco point cloud (sequential order); an empty mesh has no
@@ -21,7 +25,8 @@
 //   [kEdgebreaker only: varint extra_size, u32 crc32(extra bytes), extra bytes: varint
 //    point_count (Draco's points, >= V), then the vertex-map, first-corner and triangle-order
 //    symbol streams; kEdgebreakerContext: varint order_size, u32 crc32, the order block of
-//    order_context_coding.h]. A chunk of an empty mesh (V = 0) has no Draco block.
+//    order_context_coding.h; kCodecOrder: nothing]. A chunk of an empty mesh (V = 0) has no
+//    Draco block.
 //
 // Files: keyframe_encoder.cpp (input checks, the variant choice) and keyframe_decoder.cpp,
 // keyframe_chunk.h (the chunk's framing, byte_io varints), draco_bridge.h (arrays to and from
@@ -58,10 +63,17 @@ struct KeyFrameOptions {
   // Which edgebreaker side informations are tried (for measurements and tests).
   bool try_symbol_order = true;
   bool try_context_order = true;
+  // Let the codec choose the vertex and triangle order (kCodecOrder) where it can.
+  bool codec_order = false;
 };
 
 // Which Draco method a key-frame chunk uses (the chunk's first byte).
-enum class KeyFrameVariant : uint8_t { kSequential = 0, kEdgebreaker = 1, kEdgebreakerContext = 2 };
+enum class KeyFrameVariant : uint8_t {
+  kSequential = 0,
+  kEdgebreaker = 1,
+  kEdgebreakerContext = 2,
+  kCodecOrder = 3,
+};
 
 // Byte counts of one encoding, for read-outs and measurements.
 struct KeyFrameSizes {
@@ -81,6 +93,10 @@ struct KeyFrameEncoding {
   std::vector<float> decoded_positions;  // V*3: bit for bit what DecodeKeyFrame returns
   KeyFrameVariant variant = KeyFrameVariant::kSequential;
   KeyFrameSizes sizes;
+  // kCodecOrder only (else empty): the input vertex of each decoded vertex (a permutation of
+  // 0..V-1) and the decoded triangle list, over decoded vertices.
+  std::vector<int32_t> input_of_coded;
+  std::vector<Triangle> coded_triangles;
 };
 
 // Encodes frame 0. `positions` holds vertex_count * 3 finite floats; every triangle index lies
@@ -92,8 +108,11 @@ StatusOr<KeyFrameEncoding> EncodeKeyFrame(int32_t vertex_count, std::span<const 
 
 struct DecodedKeyFrame {
   int32_t vertex_count = 0;
-  std::vector<Triangle> triangles;  // exactly the encoder's input triangles
-  std::vector<float> positions;     // vertex_count * 3, in the input's vertex order
+  // Exactly the encoder's input triangles, and positions (vertex_count * 3) in the input's
+  // vertex order; for kCodecOrder, both in the codec's order instead (codec_order true).
+  std::vector<Triangle> triangles;
+  std::vector<float> positions;
+  bool codec_order = false;
 };
 
 // The vertex and triangle counts a key-frame chunk declares (its first bytes), read without
@@ -103,6 +122,18 @@ struct KeyFrameCounts {
   uint64_t triangle_count = 0;
 };
 StatusOr<KeyFrameCounts> PeekKeyFrameCounts(std::span<const uint8_t> bytes);
+
+// The parts of a chunk in bytes, read from its framing without decoding (for read-outs).
+// kCorruptData when the framing is broken, kUnsupported for an unknown variant.
+struct KeyFrameParts {
+  KeyFrameVariant variant = KeyFrameVariant::kSequential;
+  int64_t draco_bytes = 0;           // connectivity + positions (Draco)
+  int64_t order_bytes = 0;           // order side information, framing included
+  int64_t order_vertex_bytes = 0;    // kEdgebreakerContext: its vertex-order stream
+  int64_t order_triangle_bytes = 0;  // kEdgebreakerContext: its triangle-order stream
+  int64_t framing_bytes = 0;         // variant, counts, sizes and CRCs
+};
+StatusOr<KeyFrameParts> PeekKeyFrameParts(std::span<const uint8_t> bytes);
 
 // Decodes a chunk written by EncodeKeyFrame. Safe on untrusted bytes: truncated, corrupted or
 // random input gives kCorruptData (or kResourceExhausted when a count exceeds `limits`, or

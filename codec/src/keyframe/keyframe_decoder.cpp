@@ -19,7 +19,7 @@ namespace {
 StatusOr<DecodedKeyFrame> DecodeKeyFrameImpl(std::span<const uint8_t> bytes, const Limits& limits) {
   ByteReader reader(bytes, "key frame");
   FAMC_ASSIGN_OR_RETURN(const uint8_t variant_byte, reader.GetU8());
-  if (variant_byte > static_cast<uint8_t>(KeyFrameVariant::kEdgebreakerContext))
+  if (variant_byte > static_cast<uint8_t>(KeyFrameVariant::kCodecOrder))
     return UnsupportedError("key frame: unknown variant " + std::to_string(variant_byte));
   const auto variant = static_cast<KeyFrameVariant>(variant_byte);
   FAMC_ASSIGN_OR_RETURN(const uint64_t vertex_count, reader.GetVarint());
@@ -61,7 +61,10 @@ StatusOr<DecodedKeyFrame> DecodeKeyFrameImpl(std::span<const uint8_t> bytes, con
   for (float x : decoded.positions) {
     if (!std::isfinite(x)) return CorruptDataError("key frame: a decoded position is not finite");
   }
-  if (variant == KeyFrameVariant::kSequential) {
+  if (variant == KeyFrameVariant::kCodecOrder && triangle_count == 0)
+    return CorruptDataError("key frame: codec order without triangles");
+  if (variant == KeyFrameVariant::kSequential || variant == KeyFrameVariant::kCodecOrder) {
+    out.codec_order = variant == KeyFrameVariant::kCodecOrder;
     out.triangles = std::move(decoded.triangles);
     out.positions = std::move(decoded.positions);
     return out;
@@ -83,6 +86,32 @@ StatusOr<KeyFrameCounts> PeekKeyFrameCounts(std::span<const uint8_t> bytes) {
   FAMC_ASSIGN_OR_RETURN(counts.vertex_count, reader.GetVarint());
   FAMC_ASSIGN_OR_RETURN(counts.triangle_count, reader.GetVarint());
   return counts;
+}
+
+StatusOr<KeyFrameParts> PeekKeyFrameParts(std::span<const uint8_t> bytes) {
+  ByteReader reader(bytes, "key frame");
+  KeyFrameParts parts;
+  FAMC_ASSIGN_OR_RETURN(const uint8_t variant, reader.GetU8());
+  if (variant > static_cast<uint8_t>(KeyFrameVariant::kCodecOrder))
+    return UnsupportedError("key frame: unknown variant " + std::to_string(variant));
+  parts.variant = static_cast<KeyFrameVariant>(variant);
+  FAMC_ASSIGN_OR_RETURN(const uint64_t vertex_count, reader.GetVarint());
+  FAMC_RETURN_IF_ERROR(reader.GetVarint().status());
+  if (vertex_count > 0) {
+    FAMC_ASSIGN_OR_RETURN(const std::span<const uint8_t> draco, GetCheckedBlock(reader, "draco"));
+    parts.draco_bytes = static_cast<int64_t>(draco.size());
+  }
+  if (!reader.at_end()) {
+    FAMC_ASSIGN_OR_RETURN(const std::span<const uint8_t> order, GetCheckedBlock(reader, "order"));
+    parts.order_bytes = static_cast<int64_t>(order.size());
+    if (parts.variant == KeyFrameVariant::kEdgebreakerContext) {
+      FAMC_ASSIGN_OR_RETURN(const ContextOrderSizes sizes, PeekContextOrderSizes(order));
+      parts.order_vertex_bytes = sizes.vertex_bytes;
+      parts.order_triangle_bytes = sizes.triangle_bytes;
+    }
+  }
+  parts.framing_bytes = static_cast<int64_t>(bytes.size()) - parts.draco_bytes - parts.order_bytes;
+  return parts;
 }
 
 StatusOr<DecodedKeyFrame> DecodeKeyFrame(std::span<const uint8_t> bytes, const Limits& limits) {

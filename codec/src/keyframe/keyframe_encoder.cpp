@@ -132,6 +132,37 @@ StatusOr<std::vector<uint8_t>> EncodeEdgebreakerChunk(int32_t vertex_count,
   return best;
 }
 
+// kCodecOrder: the edgebreaker stream alone, when edgebreaker splits no vertex; an error means
+// "keep the order instead".
+StatusOr<KeyFrameEncoding> EncodeCodecOrder(int32_t vertex_count,
+                                            std::span<const Triangle> triangles,
+                                            std::span<const float> positions,
+                                            const KeyFrameOptions& options) {
+  std::vector<uint8_t> draco;
+  FAMC_ASSIGN_OR_RETURN(DracoArrays plain, TaggedEdgebreakerDecode(vertex_count, triangles,
+                                                                   positions, options, &draco));
+  if (plain.point_count != vertex_count)
+    return UnsupportedError("key frame: edgebreaker split vertices");
+  FAMC_RETURN_IF_ERROR(
+      MatchInputTriangles(Relabelled(plain.triangles, plain.tags), triangles).status());
+  KeyFrameEncoding result;
+  ByteWriter writer;
+  PutKeyFrameChunkHeader(writer, KeyFrameVariant::kCodecOrder, vertex_count, triangles.size());
+  PutCheckedBlock(writer, draco);
+  result.bytes = writer.Take();
+  FAMC_ASSIGN_OR_RETURN(DecodedKeyFrame decoded, DecodeKeyFrame(result.bytes));
+  if (!decoded.codec_order || decoded.triangles != plain.triangles)
+    return InternalError("key frame: the codec-order round trip differs");
+  result.variant = KeyFrameVariant::kCodecOrder;
+  result.sizes.draco_bytes = static_cast<int64_t>(draco.size());
+  result.sizes.total_bytes = static_cast<int64_t>(result.bytes.size());
+  result.sizes.edgebreaker_total_bytes = result.sizes.total_bytes;
+  result.decoded_positions = std::move(decoded.positions);
+  result.input_of_coded = std::move(plain.tags);
+  result.coded_triangles = std::move(plain.triangles);
+  return result;
+}
+
 Status CheckEncoderInput(int32_t vertex_count, std::span<const Triangle> triangles,
                          std::span<const float> positions, const KeyFrameOptions& options) {
   if (vertex_count < 0) return InvalidArgumentError("key frame: negative vertex count");
@@ -222,6 +253,10 @@ StatusOr<KeyFrameEncoding> EncodeKeyFrame(int32_t vertex_count, std::span<const 
                                           const KeyFrameOptions& options) {
   try {
     FAMC_RETURN_IF_ERROR(CheckEncoderInput(vertex_count, triangles, positions, options));
+    if (options.codec_order && IsEdgebreakerFriendly(vertex_count, triangles)) {
+      auto codec = EncodeCodecOrder(vertex_count, triangles, positions, options);
+      if (codec.ok()) return codec;  // else keep the order
+    }
     return ChooseVariant(vertex_count, triangles, positions, options);
   } catch (const std::bad_alloc&) {
     return ResourceExhaustedError("key frame: out of memory while encoding");

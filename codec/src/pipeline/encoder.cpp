@@ -3,6 +3,7 @@
 #include <chrono>
 #include <optional>
 
+#include "famc/vertex_order.h"
 #include "pipeline/encoder_stages.h"
 
 namespace famc {
@@ -114,22 +115,24 @@ Status Encoder::Cache::RefreshStages(const EncoderKeys& keys, int threads,
     return RunKeyFrameStage(anim, keys.key_frame, context(0.0, 0.05));
   }));
   FAMC_RETURN_IF_ERROR(cancelled());
+  // Later stages code the animation in the stream's vertex order.
+  const Animation& coded = key_frame->result.coded ? *key_frame->result.coded : *animation;
   FAMC_RETURN_IF_ERROR(Refresh(Stage::kSegmentation, segmentation, keys.segmentation, [&] {
-    return RunSegmentationStage(anim, key_frame->result, keys.segmentation, context(0.05, 0.6));
+    return RunSegmentationStage(coded, key_frame->result, keys.segmentation, context(0.05, 0.6));
   }));
   FAMC_RETURN_IF_ERROR(cancelled());
   FAMC_RETURN_IF_ERROR(Refresh(Stage::kTransforms, transforms, keys.transforms, [&] {
-    return RunTransformsStage(anim, key_frame->result, segmentation->result, keys.transforms,
+    return RunTransformsStage(coded, key_frame->result, segmentation->result, keys.transforms,
                               context(0.6, 0.7));
   }));
   FAMC_RETURN_IF_ERROR(cancelled());
   FAMC_RETURN_IF_ERROR(Refresh(Stage::kWeights, weights, keys.weights, [&] {
-    return RunWeightsStage(anim, key_frame->result, segmentation->result, transforms->result,
+    return RunWeightsStage(coded, key_frame->result, segmentation->result, transforms->result,
                            keys.weights, context(0.7, 0.8));
   }));
   FAMC_RETURN_IF_ERROR(cancelled());
   FAMC_RETURN_IF_ERROR(Refresh(Stage::kResiduals, residuals, keys.residuals, [&] {
-    return RunResidualsStage(anim, key_frame->result, transforms->result, weights->result,
+    return RunResidualsStage(coded, key_frame->result, transforms->result, weights->result,
                              keys.residuals, context(0.8, 1.0));
   }));
   return cancelled();
@@ -180,6 +183,12 @@ StatusOr<EncodeResult> Encoder::Encode(const EncoderOptions& o, const ProgressCo
 
   result.partition = stages.segmentation.segmentation.cluster_of_vertex;
   result.weights = stages.weights.weights;
+  if (const std::vector<int32_t>& map = stages.key_frame.encoding.input_of_coded; !map.empty()) {
+    recon = ToInputOrder(recon, map, anim.triangles);
+    result.partition = ToInputOrder(result.partition, map);
+    result.weights = ToInputOrder(result.weights, map);
+    result.input_of_coded = map;
+  }
 
   EncodeStats& st = result.stats;
   st.bytes = result.bytes.size();

@@ -1,5 +1,7 @@
 #include "pipeline/encoder_stages.h"
 
+#include "famc/vertex_order.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -42,16 +44,23 @@ Status Cancelled() { return CancelledError("encoding cancelled"); }
 
 }  // namespace
 
-KeyFrameKey MakeKeyFrameKey(const EncoderOptions& o) { return {o.key_position_bits}; }
+KeyFrameKey MakeKeyFrameKey(const EncoderOptions& o) {
+  return {o.key_position_bits, o.vertex_order == VertexOrder::kCodec};
+}
 
 StatusOr<KeyFrameStage> RunKeyFrameStage(const Animation& anim, const KeyFrameKey& key,
                                          const StageContext& context) {
   context.progress.Report(0.0, "key frame");
   KeyFrameOptions options;
   options.position_bits = key.position_bits;
+  options.codec_order = key.codec_order;
   KeyFrameStage out;
   FAMC_ASSIGN_OR_RETURN(out.encoding,
                         EncodeKeyFrame(anim.vertex_count, anim.triangles, anim.frame(0), options));
+  if (!out.encoding.input_of_coded.empty()) {
+    out.coded = std::make_shared<const Animation>(
+        ToCodecOrder(anim, out.encoding.input_of_coded, out.encoding.coded_triangles));
+  }
   Animation key_only;
   key_only.vertex_count = anim.vertex_count;
   key_only.frame_count = 1;

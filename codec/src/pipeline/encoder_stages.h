@@ -13,6 +13,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "famc/animation.h"
@@ -35,11 +36,15 @@ struct StageContext {
 // 1. Key frame: connectivity and frame 0, Draco (keyframe/keyframe_codec.h).
 struct KeyFrameKey {
   int position_bits = 0;
+  bool codec_order = false;
   bool operator==(const KeyFrameKey&) const = default;
 };
 struct KeyFrameStage {
   KeyFrameEncoding encoding;  // chunk bytes and the decoded positions every later stage uses
   double bbox_diagonal = 1;   // of the decoded key frame (> 0): the unit of the quantisers
+  // In codec order (encoding.input_of_coded not empty): the input in the stream's vertex order,
+  // which every later stage codes; null when the order is kept.
+  std::shared_ptr<const Animation> coded;
 };
 KeyFrameKey MakeKeyFrameKey(const EncoderOptions& options);
 StatusOr<KeyFrameStage> RunKeyFrameStage(const Animation& animation, const KeyFrameKey& key,
