@@ -200,9 +200,12 @@ TEST(KeyFrameCodec, EdgebreakerHandlesSplitVerticesExactly) {
   m.vertex_count += 1;
   m.positions.insert(m.positions.end(), {0.5f, 0.5f, 1.f});
   m.triangles.push_back({m.triangles[20][0], m.triangles[20][1], m.vertex_count - 1});
-  const KeyFrameEncoding encoded = EncodeOrDie(m);
+  KeyFrameOptions symbols;
+  symbols.try_context_order = false;
+  const KeyFrameEncoding encoded = EncodeOrDie(m, symbols);
   EXPECT_GT(encoded.sizes.edgebreaker_total_bytes, 0);
   EXPECT_EQ(encoded.variant, KeyFrameVariant::kEdgebreaker);
+  ExpectExactRoundTrip(m, symbols);
   ExpectExactRoundTrip(m);
 }
 

@@ -107,8 +107,9 @@ TEST_P(KeyFrameCorruption, DamagedOrderBlockWithRepairedCrcIsHandled) {
     ExpectErrorOrValidMesh(rebuild(damaged));
   }
   // A vertex stream claiming more bytes than the block holds.
-  std::vector<uint8_t> overlong = {0xFF, 0x7F};
-  overlong.insert(overlong.end(), order.begin() + 1, order.end());
+  // (kEdgebreakerContext: one byte of point count, then the vertex stream's size, one byte.)
+  std::vector<uint8_t> overlong = {order[0], 0xFF, 0x7F};
+  overlong.insert(overlong.end(), order.begin() + 2, order.end());
   if (GetParam() == KeyFrameVariant::kEdgebreakerContext) {
     EXPECT_EQ(DecodeKeyFrame(rebuild(overlong)).status().code(), StatusCode::kCorruptData);
   }

@@ -1,6 +1,6 @@
 // The kEdgebreakerContext key-frame variant (keyframe/order_context_coding.h): exact vertex
 // order, triangle order and corner rotation on random and coherent orders, its choice when it
-// is the smaller edgebreaker chunk, and the fallback when edgebreaker splits vertices.
+// is the smaller edgebreaker chunk, and split vertices.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -77,14 +77,16 @@ TEST(KeyFrameContextOrder, ChosenWhenSmallerThanTheSymbolCodedOrder) {
   EXPECT_EQ(both.sizes.context_total_bytes, both.sizes.total_bytes);
 }
 
-TEST(KeyFrameContextOrder, SplitVerticesFallBackToTheSymbolCodedOrder) {
-  // A fin on an edge makes the edge non-manifold; Draco splits a vertex there.
-  TestMesh m = GridMesh(10, 10, 4);
+TEST(KeyFrameContextOrder, SplitVerticesRoundTripExactly) {
+  // A fin on an edge makes the edge non-manifold and flipped triangles break the orientation:
+  // Draco splits vertices there, so several points carry the same input vertex.
+  TestMesh m = GridMesh(12, 10, 4);
+  std::swap(m.triangles[10][1], m.triangles[10][2]);
   m.vertex_count += 1;
   m.positions.insert(m.positions.end(), {0.5f, 0.5f, 1.f});
   m.triangles.push_back({m.triangles[20][0], m.triangles[20][1], m.vertex_count - 1});
-  const KeyFrameEncoding encoded = EncodeOrDie(m);
-  EXPECT_NE(encoded.variant, KeyFrameVariant::kEdgebreakerContext);
+  const KeyFrameEncoding encoded = EncodeOrDie(m, ContextOnly());
+  ASSERT_EQ(encoded.variant, KeyFrameVariant::kEdgebreakerContext);
   ExpectOrderKept(m, encoded);
 }
 

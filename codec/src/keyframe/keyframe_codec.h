@@ -58,6 +58,9 @@ struct KeyFrameOptions {
   int position_bits = 14;
   // Draco speed trade-off, 0..10: Draco's encoder and decoder speed = 10 - compression_level.
   int compression_level = 10;
+  // The edgebreaker variants also try level 7 and keep the smaller chunk (kCodecOrder always
+  // uses compression_level: its order must be reproducible from the input alone).
+  bool try_level_7 = true;
   // When false only kSequential is used (for measurements and tests).
   bool try_edgebreaker = true;
   // Which edgebreaker side informations are tried (for measurements and tests).

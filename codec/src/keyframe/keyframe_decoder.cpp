@@ -42,10 +42,7 @@ StatusOr<DecodedKeyFrame> DecodeKeyFrameImpl(std::span<const uint8_t> bytes, con
   }
   FAMC_ASSIGN_OR_RETURN(const std::span<const uint8_t> draco, GetCheckedBlock(reader, "draco"));
   OrderSideInfo order{static_cast<int64_t>(vertex_count), {}};
-  if (variant == KeyFrameVariant::kEdgebreakerContext) {
-    FAMC_ASSIGN_OR_RETURN(order.symbols, GetCheckedBlock(reader, "order"));
-    if (triangle_count == 0) return CorruptDataError("key frame: edgebreaker without triangles");
-  } else if (variant == KeyFrameVariant::kEdgebreaker) {
+  if (variant == KeyFrameVariant::kEdgebreaker || variant == KeyFrameVariant::kEdgebreakerContext) {
     FAMC_ASSIGN_OR_RETURN(const std::span<const uint8_t> extra,
                           GetCheckedBlock(reader, "permutations"));
     FAMC_ASSIGN_OR_RETURN(

@@ -218,11 +218,22 @@ StatusOr<KeyFrameEncoding> ChooseVariant(int32_t vertex_count, std::span<const T
   result.sizes.draco_bytes = sequential_draco;
 
   if (options.try_edgebreaker && IsEdgebreakerFriendly(vertex_count, triangles)) {
-    KeyFrameSizes sizes;
-    auto edgebreaker = EncodeEdgebreakerChunk(vertex_count, triangles, positions, options, &sizes);
-    if (edgebreaker.ok()) {
-      result.sizes.edgebreaker_total_bytes = static_cast<int64_t>(edgebreaker->size());
-      result.sizes.context_total_bytes = sizes.context_total_bytes;
+    // Draco's position prediction at level 10 (constrained multi-parallelogram) is usually the
+    // smaller, but not always (regular meshes): level 7's parallelogram is tried too.
+    std::vector<int> levels = {options.compression_level};
+    if (options.try_level_7 && options.compression_level != 7) levels.push_back(7);
+    for (const int level : levels) {
+      KeyFrameOptions at_level = options;
+      at_level.compression_level = level;
+      KeyFrameSizes sizes;
+      auto edgebreaker =
+          EncodeEdgebreakerChunk(vertex_count, triangles, positions, at_level, &sizes);
+      if (!edgebreaker.ok()) continue;
+      if (result.sizes.edgebreaker_total_bytes == 0 ||
+          static_cast<int64_t>(edgebreaker->size()) < result.sizes.edgebreaker_total_bytes) {
+        result.sizes.edgebreaker_total_bytes = static_cast<int64_t>(edgebreaker->size());
+        result.sizes.context_total_bytes = sizes.context_total_bytes;
+      }
       if (edgebreaker->size() < result.bytes.size()) {
         result.bytes = std::move(edgebreaker).value();
         result.variant = static_cast<KeyFrameVariant>(result.bytes[0]);

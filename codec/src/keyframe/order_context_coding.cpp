@@ -55,17 +55,16 @@ size_t CodeIndex(Io& io, std::array<BinModel, N>& models, size_t count, size_t v
   return i;
 }
 
-// The set {0..n-1} minus removed members, with ranks (a Fenwick tree of presence bits).
+// A subset of {0..n-1} (all of it, or none when `full` is false) with ranks: a Fenwick tree of
+// presence bits. Add and Remove take a non-member and a member respectively.
 class RankSet {
  public:
-  explicit RankSet(int64_t n) : tree_(n + 1, 0), size_(n) {
-    for (int64_t i = 1; i <= n; ++i) tree_[i] = i & -i;
+  explicit RankSet(int64_t n, bool full = true) : tree_(n + 1, 0), size_(full ? n : 0) {
+    for (int64_t i = 1; full && i <= n; ++i) tree_[i] = i & -i;
     while ((int64_t{1} << (log_ + 1)) <= n) ++log_;
   }
-  void Remove(int64_t i) {
-    --size_;
-    for (++i; i < static_cast<int64_t>(tree_.size()); i += i & -i) --tree_[i];
-  }
+  void Add(int64_t i) { Change(i, 1); }
+  void Remove(int64_t i) { Change(i, -1); }
   // Members < i.
   int64_t Rank(int64_t i) const {
     int64_t r = 0;
@@ -87,6 +86,11 @@ class RankSet {
   int64_t size() const { return size_; }
 
  private:
+  void Change(int64_t i, int delta) {
+    size_ += delta;
+    for (++i; i < static_cast<int64_t>(tree_.size()); i += i & -i) tree_[i] += delta;
+  }
+
   std::vector<int64_t> tree_;
   int64_t size_;
   int log_ = 0;
@@ -130,17 +134,21 @@ PointGraph BuildPointGraph(int64_t point_count, std::span<const Triangle> triang
 struct VertexModels {
   std::array<std::array<BinModel, kVertexCandidates + 1>, 2> index;  // [has visited neighbour]
   SignedCoder escape{16, 2};
+  BinModel copy{0.05};  // the point is a split copy of a vertex already seen
+  SignedCoder copy_rank{16, 2};
 };
 
-// The input vertex of every point (orig: filled by the encoder, produced by the decoder).
+// The input vertex (label) of every point (orig: filled by the encoder, produced by the
+// decoder). With more points than labels (edgebreaker split vertices) each point first says
+// whether it repeats a label already seen, then names it by its rank among those.
 template <class Io>
-Status CodeVertexMap(Io& io, const PointGraph& graph, std::vector<int32_t>& orig) {
-  const int64_t n = static_cast<int64_t>(orig.size());
-  RankSet free_labels(n);
+Status CodeVertexMap(Io& io, const PointGraph& graph, int64_t n, std::vector<int32_t>& orig) {
+  const int64_t points = static_cast<int64_t>(orig.size());
+  RankSet free_labels(n), taken_labels(n, false);
   std::vector<uint8_t> taken(n, 0);
   VertexModels models;
   std::vector<int64_t> candidates;
-  for (int64_t d = 0; d < n; ++d) {
+  for (int64_t d = 0; d < points; ++d) {
     int64_t latest = -1;  // latest visited neighbour (the list is sorted: the last one < d)
     candidates.clear();
     for (int64_t i = graph.offset[d + 1] - 1; i >= graph.offset[d]; --i) {
@@ -156,6 +164,15 @@ Status CodeVertexMap(Io& io, const PointGraph& graph, std::vector<int32_t>& orig
     }
     const int64_t base = std::clamp<int64_t>(
         latest >= 0 ? orig[latest] + 1 : (d > 0 ? orig[d - 1] + 1 : 0), 0, n - 1);
+    if (points > n && io.Bit(Io::kEncoding && taken[orig[d]] ? 1 : 0, models.copy)) {
+      const int64_t o = CodeRanked(io, models.copy_rank, taken_labels, base, orig[d]);
+      if (io.failed() || o < 0) {
+        return CorruptDataError("key frame: vertex order is invalid at decoded vertex " +
+                                std::to_string(d));
+      }
+      orig[d] = static_cast<int32_t>(o);
+      continue;
+    }
     size_t wanted = candidates.size();
     if constexpr (Io::kEncoding) {
       wanted = std::find(candidates.begin(), candidates.end(), orig[d]) - candidates.begin();
@@ -172,7 +189,10 @@ Status CodeVertexMap(Io& io, const PointGraph& graph, std::vector<int32_t>& orig
     orig[d] = static_cast<int32_t>(o);
     taken[o] = 1;
     free_labels.Remove(o);
+    taken_labels.Add(o);
   }
+  if (free_labels.size() != 0)
+    return CorruptDataError("key frame: vertex order does not cover every vertex");
   return Status::Ok();
 }
 
@@ -349,13 +369,12 @@ TriangleWalk StartWalk(std::span<const Triangle> mapped, const TriangleSetup& s,
 StatusOr<std::vector<uint8_t>> EncodeContextOrder(const DracoArrays& decoded, int32_t vertex_count,
                                                   std::span<const Triangle> input,
                                                   ContextOrderSizes* sizes) {
-  if (decoded.point_count != vertex_count ||
-      decoded.tags.size() != static_cast<size_t>(vertex_count))
-    return UnsupportedError("key frame: edgebreaker split vertices");
+  if (decoded.tags.size() != static_cast<size_t>(decoded.point_count))
+    return InternalError("key frame: a point without its input vertex");
   EncoderIo vertex_io;
   std::vector<int32_t> orig = decoded.tags;
-  FAMC_RETURN_IF_ERROR(
-      CodeVertexMap(vertex_io, BuildPointGraph(vertex_count, decoded.triangles), orig));
+  FAMC_RETURN_IF_ERROR(CodeVertexMap(
+      vertex_io, BuildPointGraph(decoded.point_count, decoded.triangles), vertex_count, orig));
   const std::vector<Triangle> mapped = Relabelled(decoded.triangles, decoded.tags);
   FAMC_ASSIGN_OR_RETURN(const std::vector<int32_t> wanted, MatchInputTriangles(mapped, input));
   FAMC_ASSIGN_OR_RETURN(const TriangleSetup setup, SetUpTriangles(mapped, vertex_count));
@@ -366,6 +385,7 @@ StatusOr<std::vector<uint8_t>> EncodeContextOrder(const DracoArrays& decoded, in
   const std::vector<uint8_t> vertex_bytes = vertex_io.coder.Finish();
   const std::vector<uint8_t> triangle_bytes = triangle_io.coder.Finish();
   ByteWriter writer;
+  writer.PutVarint(static_cast<uint64_t>(decoded.point_count));
   writer.PutVarint(vertex_bytes.size());
   writer.PutBytes(vertex_bytes);
   if (sizes) sizes->vertex_bytes = static_cast<int64_t>(writer.size());
@@ -376,6 +396,7 @@ StatusOr<std::vector<uint8_t>> EncodeContextOrder(const DracoArrays& decoded, in
 
 StatusOr<ContextOrderSizes> PeekContextOrderSizes(std::span<const uint8_t> block) {
   ByteReader reader(block, "key frame order");
+  FAMC_RETURN_IF_ERROR(reader.GetVarint().status());
   FAMC_ASSIGN_OR_RETURN(const uint64_t vertex_size, reader.GetVarint());
   if (vertex_size > reader.remaining())
     return reader.Error("vertex stream claims " + std::to_string(vertex_size) + " bytes");
@@ -388,17 +409,15 @@ StatusOr<ContextOrderSizes> PeekContextOrderSizes(std::span<const uint8_t> block
 Status DecodeContextOrder(std::span<const uint8_t> block, const DracoArrays& decoded,
                           DecodedKeyFrame& out) {
   const int64_t vertex_count = out.vertex_count;
-  if (decoded.point_count != vertex_count)
-    return CorruptDataError("key frame: the Draco point count differs from the vertex count");
   ByteReader reader(block, "key frame order");
   FAMC_ASSIGN_OR_RETURN(const uint64_t vertex_size, reader.GetVarint());
   if (vertex_size > reader.remaining())
     return reader.Error("vertex stream claims " + std::to_string(vertex_size) + " bytes");
   FAMC_ASSIGN_OR_RETURN(const std::span<const uint8_t> vertex_bytes, reader.GetBytes(vertex_size));
   DecoderIo vertex_io{BinDecoder(vertex_bytes)};
-  std::vector<int32_t> orig(vertex_count, -1);
-  FAMC_RETURN_IF_ERROR(
-      CodeVertexMap(vertex_io, BuildPointGraph(vertex_count, decoded.triangles), orig));
+  std::vector<int32_t> orig(decoded.point_count, -1);
+  FAMC_RETURN_IF_ERROR(CodeVertexMap(
+      vertex_io, BuildPointGraph(decoded.point_count, decoded.triangles), vertex_count, orig));
   const std::vector<Triangle> mapped = Relabelled(decoded.triangles, orig);
   auto setup = SetUpTriangles(mapped, vertex_count);
   if (!setup.ok()) return CorruptDataError(setup.status().message());
@@ -407,7 +426,7 @@ Status DecodeContextOrder(std::span<const uint8_t> block, const DracoArrays& dec
   out.triangles.assign(mapped.size(), Triangle{});
   FAMC_RETURN_IF_ERROR(CodeTriangleOrder(triangle_io, walk, {}, out.triangles));
   out.positions.assign(static_cast<size_t>(vertex_count) * 3, 0.0f);
-  for (int64_t d = 0; d < vertex_count; ++d) {
+  for (int64_t d = 0; d < decoded.point_count; ++d) {
     std::memcpy(&out.positions[static_cast<size_t>(orig[d]) * 3], &decoded.positions[d * 3],
                 sizeof(float) * 3);
   }

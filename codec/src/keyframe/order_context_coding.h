@@ -2,9 +2,10 @@
 // (internal header): the input's vertex order, triangle order and corner rotation relative to
 // Draco's edgebreaker decode, coded with the project's CABAC (entropy/cabac.h).
 //
-// Applies when edgebreaker split no vertex (Draco's point count equals the vertex count) and no
-// vertex lies on more than kMaxContextIncidentTriangles triangles; the encoder falls back to
-// kEdgebreaker (order_side_info.h) otherwise.
+// Applies when no vertex lies on more than kMaxContextIncidentTriangles triangles; the encoder
+// falls back to kEdgebreaker (order_side_info.h) otherwise. Where edgebreaker split a vertex
+// (more points than vertices), each point first says whether it is a copy of a vertex already
+// named, and a copy names it by its rank among those.
 //
 // Vertices, in Draco's point order d: the candidates are orig(n) + 1 and orig(n) - 1 for the
 // already visited neighbours n of d (latest first), skipping labels already taken; the coder
@@ -17,8 +18,9 @@
 // among the vertices that still have unused triangles, relative to the previous first corner,
 // and the triangle's index among the unused triangles around that corner.
 //
-// Block layout: varint size of the vertex stream, the vertex stream, the triangle stream (two
-// CABAC streams). Reentrant.
+// Block layout: varint point_count (as in order_side_info.h: V <= point_count <= 3 T), varint
+// size of the vertex stream, the vertex stream, the triangle stream (two CABAC streams).
+// Reentrant.
 #pragma once
 
 #include <cstdint>
@@ -36,19 +38,20 @@ namespace famc {
 inline constexpr int64_t kMaxContextIncidentTriangles = 64;
 
 struct ContextOrderSizes {
-  int64_t vertex_bytes = 0;    // the vertex-map stream (and its size varint)
+  int64_t vertex_bytes = 0;    // the vertex-map stream (and the point count and size varints)
   int64_t triangle_bytes = 0;  // the triangle-order stream
 };
 
 // Encoder. `decoded`: the edgebreaker decode with `tags` = the input vertex of each point.
-// kUnsupported when the variant does not apply (split vertices, too many incident triangles);
+// kUnsupported when the variant does not apply (too many incident triangles);
 // kInternal when `decoded` is not a relabelling of `input`.
 StatusOr<std::vector<uint8_t>> EncodeContextOrder(const DracoArrays& decoded, int32_t vertex_count,
                                                   std::span<const Triangle> input,
                                                   ContextOrderSizes* sizes);
 
 // Decoder: the input's vertex order and triangle list from the untagged decode into `out`
-// (out.vertex_count set by the caller, equal to decoded.point_count). kCorruptData for any
+// (out.vertex_count set by the caller). `block`: the order block after its point count (which
+// the caller has read with ParseOrderSideInfo and Draco's decode matches). kCorruptData for any
 // inconsistent value; the work is bounded by the counts (never by the bytes' values).
 Status DecodeContextOrder(std::span<const uint8_t> block, const DracoArrays& decoded,
                           DecodedKeyFrame& out);
