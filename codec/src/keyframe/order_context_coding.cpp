@@ -16,6 +16,7 @@ namespace {
 constexpr size_t kVertexCandidates = 8;
 constexpr int kRecentTriangles = 8;
 constexpr size_t kTriangleCandidates = 16;
+constexpr size_t kCornerCandidates = 16;
 
 // The encoder and the decoder walk the same code; Io says which direction the bins go. In the
 // encoder, a value argument is the value to send and the return value echoes it; in the
@@ -223,6 +224,7 @@ TriangleGraph BuildTriangleGraph(std::span<const Triangle> mapped,
 
 struct TriangleModels {
   std::array<BinModel, kTriangleCandidates + 1> index;
+  std::array<BinModel, kCornerCandidates + 1> corner_index;
   std::array<std::array<BinModel, 2>, 2> rotation;  // [shares the previous first corner]
   SignedCoder corner{16, 2};
   UnsignedCoder local{8, 0};
@@ -265,11 +267,30 @@ std::array<int32_t, 3> PredictedCorners(const Triangle& t, const Triangle* previ
   return c;
 }
 
-// The escape: first corner a, then the triangle's rank among the unused ones around a.
+// The escape: first corner a (one of the corners of the `recent` input triangles, latest first,
+// that still have unused triangles, or else a signed rank among all such vertices relative to
+// the previous first corner), then the triangle's rank among the unused ones around a.
 template <class Io>
-int32_t CodeEscapedTriangle(Io& io, TriangleWalk& w, TriangleModels& m, int32_t previous_corner,
-                            const Triangle& wanted, int32_t wanted_j, int32_t* corner) {
-  const int64_t a = CodeRanked(io, m.corner, w.open, previous_corner, wanted[0]);
+int32_t CodeEscapedTriangle(Io& io, TriangleWalk& w, TriangleModels& m,
+                            std::span<const Triangle> recent, const Triangle& wanted,
+                            int32_t wanted_j, int32_t* corner) {
+  std::array<int32_t, kCornerCandidates> candidates;
+  size_t count = 0;
+  for (size_t r = recent.size(); r-- > 0 && count < kCornerCandidates;) {
+    for (const int32_t v : recent[r]) {
+      if (w.remaining[v] > 0 && count < kCornerCandidates &&
+          std::find(candidates.begin(), candidates.begin() + count, v) ==
+              candidates.begin() + count) {
+        candidates[count++] = v;
+      }
+    }
+  }
+  const size_t wanted_index =
+      std::find(candidates.begin(), candidates.begin() + count, wanted[0]) - candidates.begin();
+  const size_t index = CodeIndex(io, m.corner_index, count + 1, wanted_index);
+  const int32_t previous_corner = recent.empty() ? 0 : recent.back()[0];
+  const int64_t a = index < count ? candidates[index]
+                                  : CodeRanked(io, m.corner, w.open, previous_corner, wanted[0]);
   if (a < 0) return -1;
   uint64_t local = 0;
   if constexpr (Io::kEncoding) {
@@ -291,7 +312,6 @@ Status CodeTriangleOrder(Io& io, TriangleWalk& w, std::span<const int32_t> wante
                          std::vector<Triangle>& input) {
   TriangleModels m;
   std::vector<int32_t> candidates;
-  int32_t previous_corner = 0;
   for (size_t t = 0; t < input.size(); ++t) {
     CollectTriangleCandidates(w, t, candidates);
     const int32_t wanted_j = Io::kEncoding ? wanted_of_input[t] : -1;
@@ -309,8 +329,9 @@ Status CodeTriangleOrder(Io& io, TriangleWalk& w, std::span<const int32_t> wante
           std::find(order.begin(), order.end(), Io::kEncoding ? input[t][0] : -1) - order.begin();
       a = order[std::min<size_t>(CodeIndex(io, m.rotation[shares ? 1 : 0], 3, rank), 2)];
     } else {
-      j = CodeEscapedTriangle(io, w, m, previous_corner, Io::kEncoding ? input[t] : Triangle{},
-                              wanted_j, &a);
+      const size_t first = t > kRecentTriangles ? t - kRecentTriangles : 0;
+      j = CodeEscapedTriangle(io, w, m, std::span<const Triangle>(input).subspan(first, t - first),
+                              Io::kEncoding ? input[t] : Triangle{}, wanted_j, &a);
     }
     if (io.failed() || j < 0 || w.used[j]) {
       return CorruptDataError("key frame: triangle order is invalid at triangle " +
@@ -324,7 +345,6 @@ Status CodeTriangleOrder(Io& io, TriangleWalk& w, std::span<const int32_t> wante
     }
     w.used[j] = 1;
     w.chosen.push_back(j);
-    previous_corner = a;
     for (const int32_t v : w.mapped[j]) {
       if (--w.remaining[v] == 0) w.open.Remove(v);
     }

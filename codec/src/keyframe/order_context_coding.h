@@ -14,9 +14,10 @@
 // Triangles, in input order: the candidates are the unused triangles sharing an edge with one of
 // the last kRecentTriangles input triangles (latest first). A hit sends the index and the rank
 // of its first corner in a predicted corner order (the previous triangle's first corner first,
-// then its other corners, then by label); an escape sends the first corner as a signed rank
-// among the vertices that still have unused triangles, relative to the previous first corner,
-// and the triangle's index among the unused triangles around that corner.
+// then its other corners, then by label); an escape sends the first corner as the index of a
+// corner of the recent triangles (latest first) or as a signed rank among the vertices that
+// still have unused triangles, relative to the previous first corner, and then the triangle's
+// index among the unused triangles around that corner.
 //
 // Block layout: varint point_count (as in order_side_info.h: V <= point_count <= 3 T), varint
 // size of the vertex stream, the vertex stream, the triangle stream (two CABAC streams).
