@@ -1,6 +1,11 @@
 // Golden .famc files of format version 1 (tests/fixtures/golden/v1): each must keep decoding to
 // exactly the committed frames. Regenerate (only on a deliberate format change, with a new
-// version folder) with FAMC_UPDATE_GOLDEN=1.
+// version folder) with FAMC_UPDATE_GOLDEN=1. A format addition that old streams still decode
+// (e.g. a new key-frame variant) adds cases here and generates only those, with
+// FAMC_UPDATE_GOLDEN=1 and --gtest_filter naming them; the older files stay as they are.
+// sheet_improved, sheet_original and sample6_improved have the edgebreaker key frame with the
+// symbol-coded order (variant 1); sheet_context_order the context-coded order (variant 2);
+// sheet_codec_order the codec's order (variant 3).
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -11,6 +16,7 @@
 #include "famc/encoder.h"
 #include "famc/file_util.h"
 #include "famc/io.h"
+#include "famc/vertex_order.h"
 #include "synthetic.h"
 #include "test_data.h"
 
@@ -23,6 +29,7 @@ struct GoldenCase {
   const char* name;
   bool improved;
   bool from_sample;
+  VertexOrder vertex_order = VertexOrder::kKeep;
 };
 
 Animation GoldenInput(const GoldenCase& g) {
@@ -39,6 +46,7 @@ EncoderOptions GoldenOptions(const GoldenCase& g) {
   o.qw = 6;
   o.qr = 7;
   o.key_position_bits = 12;
+  o.vertex_order = g.vertex_order;
   return o;
 }
 
@@ -53,7 +61,12 @@ TEST_P(GoldenStream, DecodesToTheCommittedFrames) {
     auto enc = EncodeAnimation(GoldenInput(g), GoldenOptions(g));
     ASSERT_TRUE(enc.ok()) << enc.status().ToString();
     ASSERT_TRUE(WriteFileAtomically(stream, enc->bytes).ok());
-    ASSERT_TRUE(WritePc2(enc->reconstruction, frames).ok());
+    // In codec order the decoder returns the reconstruction's vertices renumbered.
+    const Animation decoded_order =
+        enc->input_of_coded.empty()
+            ? enc->reconstruction
+            : ToCodecOrder(enc->reconstruction, enc->input_of_coded, enc->reconstruction.triangles);
+    ASSERT_TRUE(WritePc2(decoded_order, frames).ok());
   }
   auto bytes = ReadFileBytes(stream);
   ASSERT_TRUE(bytes.ok()) << bytes.status().ToString();
@@ -74,7 +87,10 @@ TEST_P(GoldenStream, DecodesToTheCommittedFrames) {
 INSTANTIATE_TEST_SUITE_P(V1, GoldenStream,
                          ::testing::Values(GoldenCase{"sheet_improved", true, false},
                                            GoldenCase{"sheet_original", false, false},
-                                           GoldenCase{"sample6_improved", true, true}),
+                                           GoldenCase{"sample6_improved", true, true},
+                                           GoldenCase{"sheet_context_order", true, false},
+                                           GoldenCase{"sheet_codec_order", true, false,
+                                                      VertexOrder::kCodec}),
                          [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace
