@@ -42,6 +42,7 @@ KeyFrameOptions OptionsFor(KeyFrameVariant variant) {
   options.try_edgebreaker = variant != KeyFrameVariant::kSequential;
   options.try_symbol_order = variant == KeyFrameVariant::kEdgebreaker;
   options.try_context_order = variant == KeyFrameVariant::kEdgebreakerContext;
+  options.codec_order = variant == KeyFrameVariant::kCodecOrder;
   return options;
 }
 
@@ -73,7 +74,8 @@ TEST_P(KeyFrameCorruption, FlippedBytesGiveErrorOrValidMesh) {
 // The side-information block (the chunk's last block) damaged behind a repaired CRC, so that the
 // order decoder itself sees the damage: truncations, flipped bytes and random tails.
 TEST_P(KeyFrameCorruption, DamagedOrderBlockWithRepairedCrcIsHandled) {
-  if (GetParam() == KeyFrameVariant::kSequential) GTEST_SKIP() << "no order block";
+  if (GetParam() == KeyFrameVariant::kSequential || GetParam() == KeyFrameVariant::kCodecOrder)
+    GTEST_SKIP() << "no order block";
   const KeyFrameEncoding encoded = EncodeOrDie(GridMesh(8, 6, 2), OptionsFor(GetParam()));
   ByteReader r(encoded.bytes);
   ASSERT_TRUE(r.GetU8().ok() && r.GetVarint().ok() && r.GetVarint().ok());
@@ -118,7 +120,8 @@ TEST_P(KeyFrameCorruption, DamagedOrderBlockWithRepairedCrcIsHandled) {
 INSTANTIATE_TEST_SUITE_P(Variants, KeyFrameCorruption,
                          ::testing::Values(KeyFrameVariant::kSequential,
                                            KeyFrameVariant::kEdgebreaker,
-                                           KeyFrameVariant::kEdgebreakerContext),
+                                           KeyFrameVariant::kEdgebreakerContext,
+                                           KeyFrameVariant::kCodecOrder),
                          [](const auto& info) { return std::to_string(int(info.param)); });
 
 TEST(KeyFrameCodec, RandomBytesGiveErrorOrValidMesh) {
@@ -126,7 +129,7 @@ TEST(KeyFrameCodec, RandomBytesGiveErrorOrValidMesh) {
   for (int trial = 0; trial < 300; ++trial) {
     std::vector<uint8_t> bytes(rng() % 200);
     for (uint8_t& b : bytes) b = static_cast<uint8_t>(rng());
-    if (!bytes.empty() && trial % 2 == 0) bytes[0] = static_cast<uint8_t>(trial % 4);  // 3: unknown
+    if (!bytes.empty() && trial % 2 == 0) bytes[0] = static_cast<uint8_t>(trial % 5);  // 4: unknown
     ExpectErrorOrValidMesh(bytes);
   }
 }

@@ -85,6 +85,20 @@ class ReadoutsPanelTest : public QObject {
     QVERIFY(bar.toolTip().contains("residuals: 600 bytes"));
   }
 
+  void chunkBarTooltipNamesTheKeyFrameParts() {
+    ChunkBarWidget bar;
+    famc::KeyFrameInfo key;
+    key.draco_bytes = 200;
+    key.order_bytes = 90;
+    bar.setChunkBytes(Outcome().stats.chunk_bytes, key);
+    QVERIFY(bar.toolTip().contains("Draco (connectivity + positions): 200 bytes"));
+    QVERIFY(bar.toolTip().contains("order: 90 bytes"));
+    key.vertex_order = famc::VertexOrder::kCodec;
+    key.order_bytes = 0;
+    bar.setChunkBytes(Outcome().stats.chunk_bytes, key);
+    QVERIFY(bar.toolTip().contains("order: the codec's"));
+  }
+
   void chunkBarPaintsChunkColours() {
     ChunkBarWidget bar;
     QVERIFY(famc::testing::ShowAndWait(bar, QSize(400, 70)));

@@ -31,6 +31,7 @@ struct EncodeStats {
   double bpfv = 0;         // 8 * bytes / (V * F), whole file
   double bpfv_no_key = 0;  // the same without the key-frame chunk
   ChunkBytes chunk_bytes;
+  KeyFrameInfo key_frame;  // the key-frame chunk's coding and parts (as famc info reads them)
   int32_t clusters = 0;
   double seconds = 0;  // wall time of this Encode call
   StageSeconds stage_seconds;

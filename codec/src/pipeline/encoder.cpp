@@ -193,6 +193,7 @@ StatusOr<EncodeResult> Encoder::Encode(const EncoderOptions& o, const ProgressCo
   EncodeStats& st = result.stats;
   st.bytes = result.bytes.size();
   st.chunk_bytes = container.chunk_bytes;
+  st.key_frame = container.key_frame;
   const double vf = static_cast<double>(anim.vertex_count) * anim.frame_count;
   st.bpfv = 8.0 * st.bytes / vf;
   st.bpfv_no_key = 8.0 * (st.bytes - st.chunk_bytes.key_frame) / vf;

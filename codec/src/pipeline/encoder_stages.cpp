@@ -244,7 +244,9 @@ StatusOr<ContainerStage> RunContainerStage(const Animation& anim, const EncoderK
   ContainerStage out;
   out.bytes = WriteContainer(kFormatVersion, SerializeHeader(header), chunks);
   FAMC_ASSIGN_OR_RETURN(const ContainerView view, ParseContainer(out.bytes, kFormatVersion));
-  out.chunk_bytes = MakeStreamInfo(header, view, out.bytes.size()).chunk_bytes;
+  const StreamInfo info = MakeStreamInfo(header, view, out.bytes.size());
+  out.chunk_bytes = info.chunk_bytes;
+  out.key_frame = info.key_frame;
   return out;
 }
 

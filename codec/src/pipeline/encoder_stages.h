@@ -151,6 +151,7 @@ struct StageResults {
 struct ContainerStage {
   std::vector<uint8_t> bytes;  // the .famc stream
   ChunkBytes chunk_bytes;
+  KeyFrameInfo key_frame;
 };
 StatusOr<ContainerStage> RunContainerStage(const Animation& animation, const EncoderKeys& keys,
                                            const StageResults& stages);

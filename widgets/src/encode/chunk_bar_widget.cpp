@@ -44,7 +44,7 @@ int ChunkBarWidget::heightForWidth(int width) const {
 QString ChunkBarWidget::chunkName(int index) { return QString::fromLatin1(kNames.at(index)); }
 QColor ChunkBarWidget::chunkColour(int index) { return QColor(kColours.at(index)); }
 
-void ChunkBarWidget::setChunkBytes(const ChunkBytes& bytes) {
+void ChunkBarWidget::setChunkBytes(const ChunkBytes& bytes, const KeyFrameInfo& key_frame) {
   values_ = {bytes.header,     bytes.key_frame, bytes.partition, bytes.virtual_edges,
              bytes.transforms, bytes.weights,   bytes.residuals};
   const uint64_t total = bytes.total();
@@ -52,6 +52,12 @@ void ChunkBarWidget::setChunkBytes(const ChunkBytes& bytes) {
   for (int i = 0; i < kChunkCount; ++i) {
     const double share = total > 0 ? 100.0 * values_[i] / total : 0.0;
     tip += tr("%1: %2 bytes (%3 %)\n").arg(chunkName(i)).arg(values_[i]).arg(share, 0, 'f', 1);
+    if (i == 1 && key_frame.draco_bytes > 0) {
+      tip += tr("    Draco (connectivity + positions): %1 bytes\n").arg(key_frame.draco_bytes);
+      tip += key_frame.vertex_order == VertexOrder::kCodec
+                 ? tr("    order: the codec's (none stored)\n")
+                 : tr("    order: %1 bytes\n").arg(key_frame.order_bytes);
+    }
   }
   setToolTip(tip.trimmed());
   update();

@@ -59,7 +59,7 @@ void ReadoutsPanel::setOutcome(const EncodeOutcome& outcome) {
                       .arg(decode)
                       .arg(outcome.measure_seconds * 1000, 0, 'f', 0));
   clusters_->setText(QString::number(stats.clusters));
-  chunk_bar_->setChunkBytes(stats.chunk_bytes);
+  chunk_bar_->setChunkBytes(stats.chunk_bytes, stats.key_frame);
 }
 
 void ReadoutsPanel::clear() {

@@ -3,7 +3,8 @@
 // One coloured segment per famc::ChunkBytes field (header, key frame, partition, virtual edges,
 // transforms, weights, residuals), widths proportional to the bytes, with a legend below (as many
 // columns as the widest name allows, so no name is ever cut; the height follows the width) and a
-// tooltip giving each chunk's bytes and share. GUI thread only.
+// tooltip giving each chunk's bytes and share, and the key frame's parts (Draco's connectivity +
+// positions, the order side information) when given. GUI thread only.
 #pragma once
 
 #include <QColor>
@@ -23,7 +24,7 @@ class ChunkBarWidget : public QWidget {
   static constexpr int kChunkCount = 7;
   explicit ChunkBarWidget(QWidget* parent = nullptr);
 
-  void setChunkBytes(const ChunkBytes& bytes);
+  void setChunkBytes(const ChunkBytes& bytes, const KeyFrameInfo& key_frame = {});
   const std::array<uint64_t, kChunkCount>& chunkValues() const { return values_; }
   static QString chunkName(int index);
   static QColor chunkColour(int index);
