@@ -133,7 +133,8 @@ PointGraph BuildPointGraph(int64_t point_count, std::span<const Triangle> triang
 }
 
 struct VertexModels {
-  std::array<std::array<BinModel, kVertexCandidates + 1>, 2> index;  // [has visited neighbour]
+  // [has visited neighbour][the previous point: escaped, the first candidate, a later one]
+  std::array<std::array<std::array<BinModel, kVertexCandidates + 1>, 3>, 2> index;
   SignedCoder escape{16, 2};
   BinModel copy{0.05};  // the point is a split copy of a vertex already seen
   SignedCoder copy_rank{16, 2};
@@ -149,6 +150,7 @@ Status CodeVertexMap(Io& io, const PointGraph& graph, int64_t n, std::vector<int
   std::vector<uint8_t> taken(n, 0);
   VertexModels models;
   std::vector<int64_t> candidates;
+  int state = 0;
   for (int64_t d = 0; d < points; ++d) {
     int64_t latest = -1;  // latest visited neighbour (the list is sorted: the last one < d)
     candidates.clear();
@@ -179,7 +181,8 @@ Status CodeVertexMap(Io& io, const PointGraph& graph, int64_t n, std::vector<int
       wanted = std::find(candidates.begin(), candidates.end(), orig[d]) - candidates.begin();
     }
     const size_t index =
-        CodeIndex(io, models.index[latest >= 0 ? 1 : 0], candidates.size() + 1, wanted);
+        CodeIndex(io, models.index[latest >= 0 ? 1 : 0][state], candidates.size() + 1, wanted);
+    state = index >= candidates.size() ? 0 : (index == 0 ? 1 : 2);
     const int64_t o = index < candidates.size()
                           ? candidates[index]
                           : CodeRanked(io, models.escape, free_labels, base, orig[d]);
@@ -223,9 +226,11 @@ TriangleGraph BuildTriangleGraph(std::span<const Triangle> mapped,
 }
 
 struct TriangleModels {
-  std::array<BinModel, kTriangleCandidates + 1> index;
+  // [the previous triangle: escaped, the first candidate, a later candidate]
+  std::array<std::array<BinModel, kTriangleCandidates + 1>, 3> index;
   std::array<BinModel, kCornerCandidates + 1> corner_index;
-  std::array<std::array<BinModel, 2>, 2> rotation;  // [shares the previous first corner]
+  // [shares the previous first corner][the previous triangle: as for index]
+  std::array<std::array<std::array<BinModel, 2>, 3>, 2> rotation;
   SignedCoder corner{16, 2};
   UnsignedCoder local{8, 0};
 };
@@ -312,12 +317,15 @@ Status CodeTriangleOrder(Io& io, TriangleWalk& w, std::span<const int32_t> wante
                          std::vector<Triangle>& input) {
   TriangleModels m;
   std::vector<int32_t> candidates;
+  int state = 0;
   for (size_t t = 0; t < input.size(); ++t) {
     CollectTriangleCandidates(w, t, candidates);
     const int32_t wanted_j = Io::kEncoding ? wanted_of_input[t] : -1;
     const size_t wanted =
         std::find(candidates.begin(), candidates.end(), wanted_j) - candidates.begin();
-    const size_t index = CodeIndex(io, m.index, candidates.size() + 1, wanted);
+    const size_t index = CodeIndex(io, m.index[state], candidates.size() + 1, wanted);
+    const int previous_state = state;
+    state = index >= candidates.size() ? 0 : (index == 0 ? 1 : 2);
     const Triangle* previous = t > 0 ? &input[t - 1] : nullptr;
     int32_t j = -1, a = -1;
     if (index < candidates.size()) {
@@ -327,7 +335,8 @@ Status CodeTriangleOrder(Io& io, TriangleWalk& w, std::span<const int32_t> wante
           previous && std::find(order.begin(), order.end(), (*previous)[0]) != order.end();
       const size_t rank =
           std::find(order.begin(), order.end(), Io::kEncoding ? input[t][0] : -1) - order.begin();
-      a = order[std::min<size_t>(CodeIndex(io, m.rotation[shares ? 1 : 0], 3, rank), 2)];
+      a = order[std::min<size_t>(CodeIndex(io, m.rotation[shares ? 1 : 0][previous_state], 3, rank),
+                                 2)];
     } else {
       const size_t first = t > kRecentTriangles ? t - kRecentTriangles : 0;
       j = CodeEscapedTriangle(io, w, m, std::span<const Triangle>(input).subspan(first, t - first),
