@@ -65,7 +65,20 @@ int main(int argc, char** argv) {
     }
     PrintRow("before (cl 7, symbols)", *old_enc, v);
     PrintRow("after (cl 10)", *new_enc, v);
+    std::printf("  %-22s total %7.2f\n", "sequential (variant 0)",
+                new_enc->sizes.sequential_total_bytes * 8.0 / v);
     std::printf("  %-22s total %7.2f\n", "draco cl 10 (no order)", draco->size() * 8.0 / v);
+    // Draco does not report its connectivity and position parts; positions at 1 bit cost next
+    // to nothing, so that stream's size estimates the connectivity (the rest is positions).
+    famc::KeyFrameOptions one_bit = after;
+    one_bit.position_bits = 1;
+    auto connectivity = famc::EncodeDracoMesh(anim->vertex_count, anim->triangles, frame, false,
+                                              famc::DracoMethod::kEdgebreaker, one_bit);
+    if (connectivity.ok()) {
+      std::printf("  %-22s connectivity ~%5.2f, positions ~%5.2f (1-bit estimate)\n", "draco cl 10",
+                  connectivity->size() * 8.0 / v,
+                  (double(draco->size()) - double(connectivity->size())) * 8.0 / v);
+    }
     std::printf("  ratio to draco: before %.3f, after %.3f\n",
                 double(old_enc->sizes.total_bytes) / draco->size(),
                 double(new_enc->sizes.total_bytes) / draco->size());

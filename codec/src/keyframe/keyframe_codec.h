@@ -82,8 +82,8 @@ enum class KeyFrameVariant : uint8_t {
 struct KeyFrameSizes {
   int64_t draco_bytes = 0;           // the Draco stream
   int64_t permutation_bytes = 0;     // vertex + triangle permutations and rotations (edgebreaker)
-  int64_t order_vertex_bytes = 0;    // kEdgebreakerContext: the vertex-order part of the above
-  int64_t order_triangle_bytes = 0;  // kEdgebreakerContext: the triangle-order part
+  int64_t order_vertex_bytes = 0;    // the vertex-order part of the above
+  int64_t order_triangle_bytes = 0;  // the triangle-order (and corner) part
   int64_t total_bytes = 0;           // the whole chunk payload, headers and CRCs included
   // Sizes of each variant that was tried (0 when not tried or not exact).
   int64_t sequential_total_bytes = 0;

@@ -103,14 +103,16 @@ StatusOr<std::vector<uint8_t>> EncodeEdgebreakerChunk(int32_t vertex_count,
       TaggedEdgebreakerDecode(vertex_count, triangles, positions, options, &draco));
   std::vector<uint8_t> best;
   if (options.try_symbol_order) {
-    auto extra = EncodeOrderSideInfo(plain, vertex_count, triangles);
+    int64_t vertex_bytes = 0;
+    auto extra = EncodeOrderSideInfo(plain, vertex_count, triangles, &vertex_bytes);
     auto chunk = extra.ok() ? EdgebreakerChunk(KeyFrameVariant::kEdgebreaker, vertex_count,
                                                triangles, draco, *extra)
                             : StatusOr<std::vector<uint8_t>>(extra.status());
     if (chunk.ok()) {
       best = std::move(chunk).value();
       sizes->permutation_bytes = static_cast<int64_t>(extra->size());
-      sizes->order_vertex_bytes = sizes->order_triangle_bytes = 0;
+      sizes->order_vertex_bytes = vertex_bytes;
+      sizes->order_triangle_bytes = static_cast<int64_t>(extra->size()) - vertex_bytes;
     }
   }
   if (options.try_context_order) {

@@ -232,7 +232,8 @@ Status DecodeTriangleOrder(const TriangleOrderSymbols& symbols, std::span<const 
 }  // namespace
 
 StatusOr<std::vector<uint8_t>> EncodeOrderSideInfo(const DracoArrays& decoded, int32_t vertex_count,
-                                                   std::span<const Triangle> input) {
+                                                   std::span<const Triangle> input,
+                                                   int64_t* vertex_bytes) {
   FAMC_ASSIGN_OR_RETURN(const std::vector<uint32_t> vertex_symbols,
                         VertexMapSymbols(decoded, vertex_count));
   const std::vector<Triangle> mapped = Relabelled(decoded.triangles, decoded.tags);
@@ -243,7 +244,9 @@ StatusOr<std::vector<uint8_t>> EncodeOrderSideInfo(const DracoArrays& decoded, i
   ByteWriter writer;
   writer.PutVarint(static_cast<uint64_t>(decoded.point_count));
   std::vector<uint8_t> out = writer.Take();
-  if (!AppendDracoSymbols(vertex_symbols, out) || !AppendDracoSymbols(order.corner, out) ||
+  const bool vertices_ok = AppendDracoSymbols(vertex_symbols, out);
+  if (vertex_bytes) *vertex_bytes = static_cast<int64_t>(out.size());
+  if (!vertices_ok || !AppendDracoSymbols(order.corner, out) ||
       !AppendDracoSymbols(order.local, out)) {
     return InternalError("key frame: Draco symbol encoding failed");
   }

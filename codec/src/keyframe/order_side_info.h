@@ -29,8 +29,11 @@ namespace famc {
 // Encoder. `decoded`: the edgebreaker stream as the decoder will see it, with `tags` = the input
 // vertex of each decoded point. kInternal when the decoded mesh is not a relabelling of `input`
 // (the caller then keeps the sequential variant).
+// `vertex_bytes`, when not null, receives the bytes of the point count and the vertex-map stream
+// (the rest is the triangle order).
 StatusOr<std::vector<uint8_t>> EncodeOrderSideInfo(const DracoArrays& decoded, int32_t vertex_count,
-                                                   std::span<const Triangle> input);
+                                                   std::span<const Triangle> input,
+                                                   int64_t* vertex_bytes = nullptr);
 
 // Decoder, first step: the point count (checked against the chunk's counts and `max_points`)
 // and the symbol streams after it, which point into `block`.
