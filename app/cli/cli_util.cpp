@@ -159,17 +159,21 @@ static std::string KeyFrameText(const StreamInfo& i) {
   const KeyFrameInfo& k = i.key_frame;
   const double v = i.vertex_count;
   auto bpv = [v](uint64_t bytes) { return 8.0 * bytes / v; };
-  char buf[512];
+  char head[256], split[96] = "";
   std::snprintf(
-      buf, sizeof buf,
+      head, sizeof head,
       "key frame    %s, vertex order %s: %.2f bits/vertex\n"
-      "  draco (connectivity + positions) %8llu  %6.2f bpv\n"
-      "  order (vertices %llu, triangles %llu) %8llu  %6.2f bpv\n",
+      "  draco (connectivity + positions) %8llu  %6.2f bpv\n",
       KeyFrameVariantName(k.variant), k.vertex_order == VertexOrder::kCodec ? "codec" : "keep",
-      bpv(i.chunk_bytes.key_frame), (unsigned long long)k.draco_bytes, bpv(k.draco_bytes),
-      (unsigned long long)k.order_vertex_bytes, (unsigned long long)k.order_triangle_bytes,
-      (unsigned long long)k.order_bytes, bpv(k.order_bytes));
-  return buf;
+      bpv(i.chunk_bytes.key_frame), (unsigned long long)k.draco_bytes, bpv(k.draco_bytes));
+  if (k.order_vertex_bytes + k.order_triangle_bytes > 0) {  // variant 2 records the split
+    std::snprintf(split, sizeof split, " (vertices %.2f, triangles %.2f bpv)",
+                  bpv(k.order_vertex_bytes), bpv(k.order_triangle_bytes));
+  }
+  char order[192];
+  std::snprintf(order, sizeof order, "  order side information           %8llu  %6.2f bpv%s\n",
+                (unsigned long long)k.order_bytes, bpv(k.order_bytes), split);
+  return std::string(head) + order;
 }
 
 nlohmann::json StreamInfoJson(const StreamInfo& i) {

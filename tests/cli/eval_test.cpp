@@ -132,6 +132,11 @@ TEST_P(EvalVertexOrderTest, HighBitRoundTripGivesSmallKg) {
   const auto info = nlohmann::json::parse(r.out);
   EXPECT_EQ(info["key_frame"]["vertex_order"], order);
   EXPECT_EQ(info["key_frame"]["order_bytes"].get<int>() == 0, order == "codec");
+  r = RunFamc("info " + Quoted(stream));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("vertex order " + order), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("draco (connectivity + positions)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("order side information"), std::string::npos) << r.out;
   r = RunFamc("decode -q " + Quoted(stream) + " --format pc2 -o " + Quoted(decoded));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   r = RunFamc("eval " + Quoted(input) + " " + Quoted(decoded) + " --json");
