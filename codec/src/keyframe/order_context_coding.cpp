@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cstring>
 #include <string>
 
@@ -36,6 +37,10 @@ struct EncoderIo {
     c.Encode(coder, value);
     return value;
   }
+  uint64_t Bypass(uint64_t value, int count) {
+    coder.EncodeBypassBits(value, count);
+    return value;
+  }
   bool failed() const { return false; }
 };
 
@@ -45,8 +50,35 @@ struct DecoderIo {
   int Bit(int, BinModel& model) { return coder.Decode(model); }
   int64_t Signed(int64_t, SignedCoder& c) { return c.Decode(coder); }
   uint64_t Unsigned(uint64_t, UnsignedCoder& c) { return c.Decode(coder); }
+  uint64_t Bypass(uint64_t, int count) { return coder.DecodeBypassBits(count); }
   bool failed() const { return coder.failed(); }
 };
+
+// A signed rank offset (|value| < 2^kMaxClass) by magnitude class: c = bit width of |value|
+// as a context-coded unary number, the sign (context), the bit below the leading one (context
+// per class) and the rest in bypass. Large offsets (a jump across the mesh) cost about their
+// bit width plus the class's entropy, where Exp-Golomb would spend twice the width.
+struct ClassCoder {
+  static constexpr int kMaxClass = 40;
+  std::array<BinModel, kMaxClass> unary;
+  BinModel sign;
+  std::array<BinModel, kMaxClass + 1> second;
+};
+
+template <class Io>
+int64_t CodeClassed(Io& io, ClassCoder& c, int64_t value) {
+  const uint64_t magnitude = value < 0 ? uint64_t(-value) : uint64_t(value);
+  const int wanted = std::bit_width(magnitude);
+  int width = 0;
+  while (width < ClassCoder::kMaxClass && io.Bit(wanted > width ? 1 : 0, c.unary[width])) ++width;
+  if (width == 0) return 0;
+  const int negative = io.Bit(value < 0 ? 1 : 0, c.sign);
+  uint64_t m = 1;
+  if (width >= 2) m = (m << 1) | io.Bit(int((magnitude >> (width - 2)) & 1), c.second[width]);
+  if (width >= 3)
+    m = (m << (width - 2)) | io.Bypass(magnitude & ((uint64_t{1} << (width - 2)) - 1), width - 2);
+  return negative ? -int64_t(m) : int64_t(m);
+}
 
 // A value in [0, count) as a truncated unary code, bin i with models[min(i, size - 1)].
 template <class Io, size_t N>
@@ -99,10 +131,10 @@ class RankSet {
 
 // A member of `set` sent as a signed rank relative to `base`; -1 for an impossible rank.
 template <class Io>
-int64_t CodeRanked(Io& io, SignedCoder& coder, const RankSet& set, int64_t base, int64_t value) {
+int64_t CodeRanked(Io& io, ClassCoder& coder, const RankSet& set, int64_t base, int64_t value) {
   const int64_t base_rank = set.Rank(base);
   const int64_t rank =
-      base_rank + io.Signed(Io::kEncoding ? set.Rank(value) - base_rank : 0, coder);
+      base_rank + CodeClassed(io, coder, Io::kEncoding ? set.Rank(value) - base_rank : 0);
   if (rank < 0 || rank >= set.size()) return -1;
   return set.Select(rank);
 }
@@ -135,9 +167,9 @@ PointGraph BuildPointGraph(int64_t point_count, std::span<const Triangle> triang
 struct VertexModels {
   // [has visited neighbour][the previous point: escaped, the first candidate, a later one]
   std::array<std::array<std::array<BinModel, kVertexCandidates + 1>, 3>, 2> index;
-  SignedCoder escape{16, 2};
+  ClassCoder escape;
   BinModel copy{0.05};  // the point is a split copy of a vertex already seen
-  SignedCoder copy_rank{16, 2};
+  ClassCoder copy_rank;
 };
 
 // The input vertex (label) of every point (orig: filled by the encoder, produced by the
@@ -231,7 +263,7 @@ struct TriangleModels {
   std::array<BinModel, kCornerCandidates + 1> corner_index;
   // [shares the previous first corner][the previous triangle: as for index]
   std::array<std::array<std::array<BinModel, 2>, 3>, 2> rotation;
-  SignedCoder corner{16, 2};
+  ClassCoder corner;
   UnsignedCoder local{8, 0};
 };
 

@@ -19,6 +19,9 @@
 // still have unused triangles, relative to the previous first corner, and then the triangle's
 // index among the unused triangles around that corner.
 //
+// Ranks are sent by magnitude class (bit width, context coded) and mantissa (the bit after the
+// leading one context coded, the rest in bypass).
+//
 // Block layout: varint point_count (as in order_side_info.h: V <= point_count <= 3 T), varint
 // size of the vertex stream, the vertex stream, the triangle stream (two CABAC streams).
 // Reentrant.
