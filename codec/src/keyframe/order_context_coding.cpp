@@ -165,8 +165,9 @@ PointGraph BuildPointGraph(int64_t point_count, std::span<const Triangle> triang
 }
 
 struct VertexModels {
-  // [has visited neighbour][the previous point: escaped, the first candidate, a later one]
-  std::array<std::array<std::array<BinModel, kVertexCandidates + 1>, 3>, 2> index;
+  // [no visited neighbour, at most 2 candidates, more][the previous point: escaped, the first
+  // candidate, a later one]
+  std::array<std::array<std::array<BinModel, kVertexCandidates + 1>, 3>, 3> index;
   ClassCoder escape;
   BinModel copy{0.05};  // the point is a split copy of a vertex already seen
   ClassCoder copy_rank;
@@ -213,7 +214,8 @@ Status CodeVertexMap(Io& io, const PointGraph& graph, int64_t n, std::vector<int
       wanted = std::find(candidates.begin(), candidates.end(), orig[d]) - candidates.begin();
     }
     const size_t index =
-        CodeIndex(io, models.index[latest >= 0 ? 1 : 0][state], candidates.size() + 1, wanted);
+        CodeIndex(io, models.index[latest < 0 ? 0 : (candidates.size() <= 2 ? 1 : 2)][state],
+                  candidates.size() + 1, wanted);
     state = index >= candidates.size() ? 0 : (index == 0 ? 1 : 2);
     const int64_t o = index < candidates.size()
                           ? candidates[index]
@@ -258,8 +260,8 @@ TriangleGraph BuildTriangleGraph(std::span<const Triangle> mapped,
 }
 
 struct TriangleModels {
-  // [the previous triangle: escaped, the first candidate, a later candidate]
-  std::array<std::array<BinModel, kTriangleCandidates + 1>, 3> index;
+  // [at most 3 candidates, more][the previous triangle: escaped, the first candidate, a later one]
+  std::array<std::array<std::array<BinModel, kTriangleCandidates + 1>, 3>, 2> index;
   std::array<BinModel, kCornerCandidates + 1> corner_index;
   // [shares the previous first corner][the previous triangle: as for index]
   std::array<std::array<std::array<BinModel, 2>, 3>, 2> rotation;
@@ -355,7 +357,8 @@ Status CodeTriangleOrder(Io& io, TriangleWalk& w, std::span<const int32_t> wante
     const int32_t wanted_j = Io::kEncoding ? wanted_of_input[t] : -1;
     const size_t wanted =
         std::find(candidates.begin(), candidates.end(), wanted_j) - candidates.begin();
-    const size_t index = CodeIndex(io, m.index[state], candidates.size() + 1, wanted);
+    const size_t index = CodeIndex(io, m.index[candidates.size() <= 3 ? 0 : 1][state],
+                                   candidates.size() + 1, wanted);
     const int previous_state = state;
     state = index >= candidates.size() ? 0 : (index == 0 ? 1 : 2);
     const Triangle* previous = t > 0 ? &input[t - 1] : nullptr;
