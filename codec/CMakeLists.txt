@@ -13,7 +13,8 @@ target_sources(famc_codec PRIVATE  # entropy/
   src/entropy/binarization.cpp src/entropy/cabac.cpp)
 target_sources(famc_codec PRIVATE  # keyframe/
   src/keyframe/draco_bridge.cpp src/keyframe/keyframe_chunk.cpp src/keyframe/keyframe_decoder.cpp
-  src/keyframe/keyframe_encoder.cpp src/keyframe/order_side_info.cpp)
+  src/keyframe/keyframe_encoder.cpp src/keyframe/order_context_coding.cpp
+  src/keyframe/order_side_info.cpp)
 target_sources(famc_codec PRIVATE  # partition/
   src/partition/cluster_graph.cpp src/partition/cluster_stats.cpp
   src/partition/partition_coder.cpp src/partition/segmentation.cpp
@@ -31,7 +32,8 @@ target_sources(famc_codec PRIVATE  # residuals/
 target_sources(famc_codec PRIVATE  # pipeline/
   src/pipeline/decoder.cpp src/pipeline/encoder.cpp src/pipeline/encoder_stages.cpp
   src/pipeline/option_table.cpp src/pipeline/option_values.cpp src/pipeline/options.cpp
-  src/pipeline/segment_decoder.cpp src/pipeline/stream_parts.cpp)
+  src/pipeline/segment_decoder.cpp src/pipeline/stream_parts.cpp
+  src/pipeline/vertex_order.cpp)
 target_sources(famc_codec PRIVATE  # io/
   src/io/io_folder.cpp src/io/io_mesh_common.cpp src/io/io_obj.cpp src/io/io_off.cpp
   src/io/io_ply.cpp src/io/io_pointcache.cpp src/io/io_read.cpp src/io/io_write.cpp

@@ -137,7 +137,59 @@ nlohmann::json StreamOptionsJson(const StreamInfo& i) {
       out[spec.key] = OptionValueJson(spec.get(o));
   return out;
 }
+const char* KeyFrameVariantName(int variant) {
+  switch (variant) {
+    case 0:
+      return "sequential";
+    case 1:
+      return "edgebreaker+symbol-order";
+    case 2:
+      return "edgebreaker+context-order";
+    case 3:
+      return "edgebreaker, codec order";
+    default:
+      return "unknown";
+  }
+}
+
+nlohmann::json KeyFrameJson(const StreamInfo& i) {
+  const KeyFrameInfo& k = i.key_frame;
+  const double v = i.vertex_count;
+  auto bpv = [v](uint64_t bytes) { return 8.0 * bytes / v; };
+  return {{"variant", k.variant},
+          {"variant_name", KeyFrameVariantName(k.variant)},
+          {"vertex_order", k.vertex_order == VertexOrder::kCodec ? "codec" : "keep"},
+          {"bytes", i.chunk_bytes.key_frame},
+          {"draco_bytes", k.draco_bytes},
+          {"order_bytes", k.order_bytes},
+          {"order_vertex_bytes", k.order_vertex_bytes},
+          {"order_triangle_bytes", k.order_triangle_bytes},
+          {"bpv", bpv(i.chunk_bytes.key_frame)},
+          {"draco_bpv", bpv(k.draco_bytes)},
+          {"order_bpv", bpv(k.order_bytes)}};
+}
 }  // namespace
+
+static std::string KeyFrameText(const StreamInfo& i) {
+  const KeyFrameInfo& k = i.key_frame;
+  const double v = i.vertex_count;
+  auto bpv = [v](uint64_t bytes) { return 8.0 * bytes / v; };
+  char head[256], split[96] = "";
+  std::snprintf(
+      head, sizeof head,
+      "key frame    %s, vertex order %s: %.2f bits/vertex\n"
+      "  draco (connectivity + positions) %8llu  %6.2f bpv\n",
+      KeyFrameVariantName(k.variant), k.vertex_order == VertexOrder::kCodec ? "codec" : "keep",
+      bpv(i.chunk_bytes.key_frame), (unsigned long long)k.draco_bytes, bpv(k.draco_bytes));
+  if (k.order_vertex_bytes + k.order_triangle_bytes > 0) {  // variant 2 records the split
+    std::snprintf(split, sizeof split, " (vertices %.2f, triangles %.2f bpv)",
+                  bpv(k.order_vertex_bytes), bpv(k.order_triangle_bytes));
+  }
+  char order[192];
+  std::snprintf(order, sizeof order, "  order side information           %8llu  %6.2f bpv%s\n",
+                (unsigned long long)k.order_bytes, bpv(k.order_bytes), split);
+  return std::string(head) + order;
+}
 
 nlohmann::json StreamInfoJson(const StreamInfo& i) {
   return {{"version", i.version},
@@ -153,7 +205,8 @@ nlohmann::json StreamInfoJson(const StreamInfo& i) {
           {"improvements", ImprovementsToString(i.improvements)},
           {"bytes", i.total_bytes},
           {"bpfv", 8.0 * i.total_bytes / (double(i.vertex_count) * i.frame_count)},
-          {"bytes_per_chunk", ChunkBytesJson(i.chunk_bytes)}};
+          {"bytes_per_chunk", ChunkBytesJson(i.chunk_bytes)},
+          {"key_frame", KeyFrameJson(i)}};
 }
 
 std::string StreamInfoText(const StreamInfo& i) {
@@ -190,7 +243,7 @@ std::string StreamInfoText(const StreamInfo& i) {
                   on(i.neighbour_contexts), on(i.transform_ld), on(i.barycentre_removal));
     text.insert(text.find("improvements "), buf);
   }
-  return text;
+  return text + KeyFrameText(i);
 }
 
 }  // namespace famc::cli

@@ -1,7 +1,12 @@
 // Golden .famc files of every released format version (tests/fixtures/golden/vN): each must keep
 // decoding to exactly the committed frames. Regenerate the CURRENT version's files (only on a
 // deliberate format change, with a new version folder) with FAMC_UPDATE_GOLDEN=1; older
-// versions' files are never rewritten (this library no longer writes them).
+// versions' files are never rewritten (this library no longer writes them). A format addition
+// that old streams still decode (e.g. a new key-frame variant) adds cases and generates only
+// those, with FAMC_UPDATE_GOLDEN=1 and --gtest_filter naming them; the older files stay as they
+// are. sheet_improved, sheet_original and sample6_improved have the edgebreaker key frame with
+// the symbol-coded order (variant 1); sheet_context_order the context-coded order (variant 2);
+// sheet_codec_order the codec's order (variant 3).
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -15,6 +20,7 @@
 #include "famc/encoder.h"
 #include "famc/file_util.h"
 #include "famc/io.h"
+#include "famc/vertex_order.h"
 #include "synthetic.h"
 #include "test_data.h"
 
@@ -61,7 +67,12 @@ TEST_P(GoldenStream, DecodesToTheCommittedFrames) {
     auto enc = EncodeAnimation(GoldenInput(g), GoldenOptions(g));
     ASSERT_TRUE(enc.ok()) << enc.status().ToString();
     ASSERT_TRUE(WriteFileAtomically(stream, enc->bytes).ok());
-    ASSERT_TRUE(WritePc2(enc->reconstruction, frames).ok());
+    // In codec order the decoder returns the reconstruction's vertices renumbered.
+    const Animation decoded_order =
+        enc->input_of_coded.empty()
+            ? enc->reconstruction
+            : ToCodecOrder(enc->reconstruction, enc->input_of_coded, enc->reconstruction.triangles);
+    ASSERT_TRUE(WritePc2(decoded_order, frames).ok());
   }
   auto bytes = ReadFileBytes(stream);
   ASSERT_TRUE(bytes.ok()) << bytes.status().ToString();
@@ -116,11 +127,15 @@ void LdOnly(EncoderOptions& o) {
   o.barycentre_removal = true;
 }
 void LiftLd(EncoderOptions& o) { o.residual_mode = ResidualMode::kLiftLd; }
+void CodecOrder(EncoderOptions& o) { o.vertex_order = VertexOrder::kCodec; }
 
 INSTANTIATE_TEST_SUITE_P(V1, GoldenStream,
                          ::testing::Values(GoldenCase{"sheet_improved", 1, true, false},
                                            GoldenCase{"sheet_original", 1, false, false},
-                                           GoldenCase{"sample6_improved", 1, true, true}),
+                                           GoldenCase{"sample6_improved", 1, true, true},
+                                           GoldenCase{"sheet_context_order", 1, true, false},
+                                           GoldenCase{"sheet_codec_order", 1, true, false,
+                                                      CodecOrder}),
                          [](const auto& info) { return std::string(info.param.name); });
 
 INSTANTIATE_TEST_SUITE_P(V2, GoldenStream,

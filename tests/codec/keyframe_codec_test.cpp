@@ -200,9 +200,12 @@ TEST(KeyFrameCodec, EdgebreakerHandlesSplitVerticesExactly) {
   m.vertex_count += 1;
   m.positions.insert(m.positions.end(), {0.5f, 0.5f, 1.f});
   m.triangles.push_back({m.triangles[20][0], m.triangles[20][1], m.vertex_count - 1});
-  const KeyFrameEncoding encoded = EncodeOrDie(m);
+  KeyFrameOptions symbols;
+  symbols.try_context_order = false;
+  const KeyFrameEncoding encoded = EncodeOrDie(m, symbols);
   EXPECT_GT(encoded.sizes.edgebreaker_total_bytes, 0);
   EXPECT_EQ(encoded.variant, KeyFrameVariant::kEdgebreaker);
+  ExpectExactRoundTrip(m, symbols);
   ExpectExactRoundTrip(m);
 }
 
@@ -275,14 +278,13 @@ void CheckSharedKeyFrame(const std::filesystem::path& folder, const std::string&
 
 void PrintSizes(const std::string& name, const TestMesh& m, const KeyFrameEncoding& encoded) {
   std::printf(
-      "[ keyframe ] %s V=%d T=%zu bits=14 level=7: sequential %lld B, edgebreaker %lld B"
-      " (draco %lld + permutations %lld when chosen), chosen %s %lld B\n",
+      "[ keyframe ] %s V=%d T=%zu bits=14 level=10: sequential %lld B, edgebreaker %lld B"
+      " (draco %lld + permutations %lld when chosen), chosen variant %d %lld B\n",
       name.c_str(), m.vertex_count, m.triangles.size(),
       static_cast<long long>(encoded.sizes.sequential_total_bytes),
       static_cast<long long>(encoded.sizes.edgebreaker_total_bytes),
       static_cast<long long>(encoded.sizes.draco_bytes),
-      static_cast<long long>(encoded.sizes.permutation_bytes),
-      encoded.variant == KeyFrameVariant::kEdgebreaker ? "edgebreaker" : "sequential",
+      static_cast<long long>(encoded.sizes.permutation_bytes), static_cast<int>(encoded.variant),
       static_cast<long long>(encoded.sizes.total_bytes));
 }
 

@@ -31,6 +31,7 @@ struct EncodeStats {
   double bpfv = 0;         // 8 * bytes / (V * F), whole file
   double bpfv_no_key = 0;  // the same without the key-frame chunk
   ChunkBytes chunk_bytes;
+  KeyFrameInfo key_frame;  // the key-frame chunk's coding and parts (as famc info reads them)
   int32_t clusters = 0;
   ResidualBlockCounts residual_blocks{};   // residual blocks coded by each mode
   ResidualBlockCounts transform_blocks{};  // control-point blocks by mode (transform_ld)
@@ -47,11 +48,17 @@ struct StageRuns {
 struct EncodeResult {
   std::vector<uint8_t> bytes;  // the .famc stream
   EncodeStats stats;
-  // The encoder's own reconstruction (closed loop): bit-identical to Decode(bytes).animation.
+  // The encoder's own reconstruction (closed loop): bit-identical to Decode(bytes).animation,
+  // always in the input's vertex order and with its triangles (in codec order, Decode returns
+  // the same vertices renumbered: decoded vertex d is input vertex input_of_coded[d]).
   Animation reconstruction;
-  // What Decode(bytes) gives too: the cluster id per vertex and the decoded skinning weights.
+  // What Decode(bytes) gives too (in the input's vertex order as above): the cluster id per
+  // vertex and the decoded skinning weights.
   std::vector<int32_t> partition;
   VertexWeights weights;
+  // Codec order only (EncoderOptions::vertex_order = kCodec and the codec could apply it): the
+  // input vertex of each decoded vertex; empty when the stream keeps the input's order.
+  std::vector<int32_t> input_of_coded;
 };
 
 // What an Encoder keeps between two encodes. It always keeps each stage's result (a change of an

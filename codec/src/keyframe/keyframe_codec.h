@@ -1,13 +1,20 @@
 // keyframe_codec.h: the key-frame chunk (connectivity + frame-0 positions), coded with Draco.
 //
 // The decoder gives back the input's vertex order and the triangle list exactly (same triangle
-// order, same corner order); only the positions are quantised. Two exact variants are tried and
-// the smaller one is kept (a tag byte in the chunk says which):
+// order, same corner order); only the positions are quantised. The exact variants are tried and
+// the smallest one is kept (a tag byte in the chunk says which):
 //   - kSequential: Draco's sequential mesh coding, which keeps vertex and triangle order itself;
 //   - kEdgebreaker: Draco's edgebreaker (smaller connectivity, but it renumbers vertices, splits
 //     non-manifold ones and reorders triangles), followed by the map from decoded points to input
 //     vertices and the input triangle order (first corner + index among incident triangles),
-//     entropy coded with Draco's symbol coder.
+//     entropy coded with Draco's symbol coder;
+//   - kEdgebreakerContext: the same Draco stream, with the order predicted from the decoded
+//     mesh (neighbours' input indices, triangles adjacent to the previous ones) and coded with
+//     the project's CABAC (order_context_coding.h). Needs edgebreaker to split no vertex.
+// With KeyFrameOptions::codec_order the order is not kept (as Draco does):
+//   - kCodecOrder: the edgebreaker stream alone; the decoder returns Draco's vertex order and
+//     triangle list, and the encoder reports the map to the input (input_of_coded). Needs
+//     edgebreaker to apply and to split no vertex; otherwise the encoder keeps the order as above.
 // Edgebreaker is only tried when there are triangles, none repeats an index and every vertex is
 // used, and it is only kept when a full decode reproduces the input exactly. A mesh without
 // triangles uses kSequential with a Draco point cloud (sequential order); an empty mesh has no
@@ -17,11 +24,14 @@
 //   u8 variant, varint V, varint T, varint draco_size, u32 crc32(draco bytes), draco bytes,
 //   [kEdgebreaker only: varint extra_size, u32 crc32(extra bytes), extra bytes: varint
 //    point_count (Draco's points, >= V), then the vertex-map, first-corner and triangle-order
-//    symbol streams]. A chunk of an empty mesh (V = 0) has no Draco block.
+//    symbol streams; kEdgebreakerContext: varint order_size, u32 crc32, the order block of
+//    order_context_coding.h; kCodecOrder: nothing]. A chunk of an empty mesh (V = 0) has no
+//    Draco block.
 //
 // Files: keyframe_encoder.cpp (input checks, the variant choice) and keyframe_decoder.cpp,
 // keyframe_chunk.h (the chunk's framing, byte_io varints), draco_bridge.h (arrays to and from
-// Draco), order_side_info.h (the edgebreaker variant's vertex map and triangle order).
+// Draco), order_side_info.h (kEdgebreaker's vertex map and triangle order),
+// order_context_coding.h (kEdgebreakerContext's).
 //
 // Thread safety: all functions are reentrant (no shared state).
 #pragma once
@@ -47,22 +57,38 @@ struct KeyFrameOptions {
   // so the decoded error per coordinate is at most 0.5 * L / (2^bits - 1) (plus float rounding).
   int position_bits = 14;
   // Draco speed trade-off, 0..10: Draco's encoder and decoder speed = 10 - compression_level.
-  int compression_level = 7;
+  int compression_level = 10;
+  // The edgebreaker variants also try level 7 and keep the smaller chunk (kCodecOrder always
+  // uses compression_level: its order must be reproducible from the input alone).
+  bool try_level_7 = true;
   // When false only kSequential is used (for measurements and tests).
   bool try_edgebreaker = true;
+  // Which edgebreaker side informations are tried (for measurements and tests).
+  bool try_symbol_order = true;
+  bool try_context_order = true;
+  // Let the codec choose the vertex and triangle order (kCodecOrder) where it can.
+  bool codec_order = false;
 };
 
 // Which Draco method a key-frame chunk uses (the chunk's first byte).
-enum class KeyFrameVariant : uint8_t { kSequential = 0, kEdgebreaker = 1 };
+enum class KeyFrameVariant : uint8_t {
+  kSequential = 0,
+  kEdgebreaker = 1,
+  kEdgebreakerContext = 2,
+  kCodecOrder = 3,
+};
 
 // Byte counts of one encoding, for read-outs and measurements.
 struct KeyFrameSizes {
-  int64_t draco_bytes = 0;        // the Draco stream
-  int64_t permutation_bytes = 0;  // vertex + triangle permutations and rotations (edgebreaker)
-  int64_t total_bytes = 0;        // the whole chunk payload, headers and CRCs included
+  int64_t draco_bytes = 0;           // the Draco stream
+  int64_t permutation_bytes = 0;     // vertex + triangle permutations and rotations (edgebreaker)
+  int64_t order_vertex_bytes = 0;    // the vertex-order part of the above
+  int64_t order_triangle_bytes = 0;  // the triangle-order (and corner) part
+  int64_t total_bytes = 0;           // the whole chunk payload, headers and CRCs included
   // Sizes of each variant that was tried (0 when not tried or not exact).
   int64_t sequential_total_bytes = 0;
-  int64_t edgebreaker_total_bytes = 0;
+  int64_t edgebreaker_total_bytes = 0;  // the smaller edgebreaker chunk
+  int64_t context_total_bytes = 0;      // the kEdgebreakerContext chunk
 };
 
 struct KeyFrameEncoding {
@@ -70,6 +96,10 @@ struct KeyFrameEncoding {
   std::vector<float> decoded_positions;  // V*3: bit for bit what DecodeKeyFrame returns
   KeyFrameVariant variant = KeyFrameVariant::kSequential;
   KeyFrameSizes sizes;
+  // kCodecOrder only (else empty): the input vertex of each decoded vertex (a permutation of
+  // 0..V-1) and the decoded triangle list, over decoded vertices.
+  std::vector<int32_t> input_of_coded;
+  std::vector<Triangle> coded_triangles;
 };
 
 // Encodes frame 0. `positions` holds vertex_count * 3 finite floats; every triangle index lies
@@ -81,8 +111,11 @@ StatusOr<KeyFrameEncoding> EncodeKeyFrame(int32_t vertex_count, std::span<const 
 
 struct DecodedKeyFrame {
   int32_t vertex_count = 0;
-  std::vector<Triangle> triangles;  // exactly the encoder's input triangles
-  std::vector<float> positions;     // vertex_count * 3, in the input's vertex order
+  // Exactly the encoder's input triangles, and positions (vertex_count * 3) in the input's
+  // vertex order; for kCodecOrder, both in the codec's order instead (codec_order true).
+  std::vector<Triangle> triangles;
+  std::vector<float> positions;
+  bool codec_order = false;
 };
 
 // The vertex and triangle counts a key-frame chunk declares (its first bytes), read without
@@ -92,6 +125,18 @@ struct KeyFrameCounts {
   uint64_t triangle_count = 0;
 };
 StatusOr<KeyFrameCounts> PeekKeyFrameCounts(std::span<const uint8_t> bytes);
+
+// The parts of a chunk in bytes, read from its framing without decoding (for read-outs).
+// kCorruptData when the framing is broken, kUnsupported for an unknown variant.
+struct KeyFrameParts {
+  KeyFrameVariant variant = KeyFrameVariant::kSequential;
+  int64_t draco_bytes = 0;           // connectivity + positions (Draco)
+  int64_t order_bytes = 0;           // order side information, framing included
+  int64_t order_vertex_bytes = 0;    // kEdgebreakerContext: its vertex-order stream
+  int64_t order_triangle_bytes = 0;  // kEdgebreakerContext: its triangle-order stream
+  int64_t framing_bytes = 0;         // variant, counts, sizes and CRCs
+};
+StatusOr<KeyFrameParts> PeekKeyFrameParts(std::span<const uint8_t> bytes);
 
 // Decodes a chunk written by EncodeKeyFrame. Safe on untrusted bytes: truncated, corrupted or
 // random input gives kCorruptData (or kResourceExhausted when a count exceeds `limits`, or

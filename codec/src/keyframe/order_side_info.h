@@ -29,8 +29,11 @@ namespace famc {
 // Encoder. `decoded`: the edgebreaker stream as the decoder will see it, with `tags` = the input
 // vertex of each decoded point. kInternal when the decoded mesh is not a relabelling of `input`
 // (the caller then keeps the sequential variant).
+// `vertex_bytes`, when not null, receives the bytes of the point count and the vertex-map stream
+// (the rest is the triangle order).
 StatusOr<std::vector<uint8_t>> EncodeOrderSideInfo(const DracoArrays& decoded, int32_t vertex_count,
-                                                   std::span<const Triangle> input);
+                                                   std::span<const Triangle> input,
+                                                   int64_t* vertex_bytes = nullptr);
 
 // Decoder, first step: the point count (checked against the chunk's counts and `max_points`)
 // and the symbol streams after it, which point into `block`.
@@ -46,5 +49,30 @@ StatusOr<OrderSideInfo> ParseOrderSideInfo(std::span<const uint8_t> block, int64
 // validated (kCorruptData).
 Status ApplyOrderSideInfo(const OrderSideInfo& info, const DracoArrays& decoded,
                           DecodedKeyFrame& out);
+
+// Helpers shared with order_context_coding.cpp.
+
+// Triangles around each vertex (CSR: ids of triangles[j] touching v are
+// list[offset[v]..offset[v+1]), ascending j). False when some vertex has more than
+// `max_per_vertex`.
+struct IncidentTriangles {
+  std::vector<int64_t> offset;
+  std::vector<int32_t> list;
+};
+bool BuildIncidentTriangles(int64_t vertex_count, std::span<const Triangle> triangles,
+                            IncidentTriangles* out, int64_t max_per_vertex);
+
+// `t` rotated so that it starts with vertex a (precondition: a is a corner of t).
+Triangle StartingAt(const Triangle& t, int32_t a);
+
+// `triangles` with every point replaced by its input vertex `orig[point]`.
+std::vector<Triangle> Relabelled(std::span<const Triangle> triangles,
+                                 std::span<const int32_t> orig);
+
+// Encoder: the decoded triangle of each input triangle, matched through the canonical forms
+// (equal forms are handed out in input order). `mapped`: the decoded triangles relabelled.
+// kInternal when the triangle sets differ.
+StatusOr<std::vector<int32_t>> MatchInputTriangles(std::span<const Triangle> mapped,
+                                                   std::span<const Triangle> input);
 
 }  // namespace famc

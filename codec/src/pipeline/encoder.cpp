@@ -3,6 +3,7 @@
 #include <chrono>
 #include <optional>
 
+#include "famc/vertex_order.h"
 #include "pipeline/encoder_stages.h"
 
 namespace famc {
@@ -118,12 +119,14 @@ Status Encoder::Cache::RefreshStages(const EncoderKeys& keys, int threads,
     return RunKeyFrameStage(anim, keys.key_frame, context(0.0, 0.05));
   }));
   FAMC_RETURN_IF_ERROR(cancelled());
+  // Later stages code the animation in the stream's vertex order.
+  const Animation& coded = key_frame->result.coded ? *key_frame->result.coded : *animation;
   FAMC_RETURN_IF_ERROR(Refresh(Stage::kSegmentation, segmentation, keys.segmentation, [&] {
-    return RunSegmentationStage(anim, key_frame->result, keys.segmentation, context(0.05, 0.6));
+    return RunSegmentationStage(coded, key_frame->result, keys.segmentation, context(0.05, 0.6));
   }));
   FAMC_RETURN_IF_ERROR(cancelled());
   FAMC_RETURN_IF_ERROR(Refresh(Stage::kTransforms, transforms, keys.transforms, [&] {
-    return RunTransformsStage(anim, key_frame->result, segmentation->result, keys.transforms,
+    return RunTransformsStage(coded, key_frame->result, segmentation->result, keys.transforms,
                               context(0.6, 0.7));
   }));
   FAMC_RETURN_IF_ERROR(cancelled());
@@ -131,7 +134,7 @@ Status Encoder::Cache::RefreshStages(const EncoderKeys& keys, int threads,
     const double prediction_bytes = 8.0 * 3 * anim.vertex_count * (anim.frame_count - 1.0);
     const bool keep_prediction = caching == EncoderCaching::kInteractive &&
                                  prediction_bytes <= static_cast<double>(kPredictionCacheBytes);
-    return RunWeightsStage(anim, key_frame->result, segmentation->result, transforms->result,
+    return RunWeightsStage(coded, key_frame->result, segmentation->result, transforms->result,
                            keys.weights, keep_prediction, context(0.7, 0.8));
   }));
   FAMC_RETURN_IF_ERROR(cancelled());
@@ -140,8 +143,8 @@ Status Encoder::Cache::RefreshStages(const EncoderKeys& keys, int threads,
   FAMC_RETURN_IF_ERROR(Refresh(Stage::kResiduals, residuals, keys.residuals, [&] {
     if (needs_tools && !(residual_tools && residual_tools->key == tools_key))
       residual_tools.emplace(Cached<ResidualToolsKey, ResidualTools>{
-          tools_key, RunResidualToolsStage(anim, key_frame->result, tools_key)});
-    return RunResidualsStage(anim, key_frame->result, transforms->result, weights->result,
+          tools_key, RunResidualToolsStage(coded, key_frame->result, tools_key)});
+    return RunResidualsStage(coded, key_frame->result, transforms->result, weights->result,
                              keys.residuals, needs_tools ? &residual_tools->result : nullptr,
                              context(0.8, 1.0));
   }));
@@ -194,6 +197,7 @@ StatusOr<EncodeResult> Encoder::Encode(const EncoderOptions& o, const ProgressCo
   EncodeStats& st = result.stats;
   st.bytes = result.bytes.size();
   st.chunk_bytes = container.chunk_bytes;
+  st.key_frame = container.key_frame;
   const double vf = static_cast<double>(anim.vertex_count) * anim.frame_count;
   st.bpfv = 8.0 * st.bytes / vf;
   st.bpfv_no_key = 8.0 * (st.bytes - st.chunk_bytes.key_frame) / vf;
@@ -201,11 +205,19 @@ StatusOr<EncodeResult> Encoder::Encode(const EncoderOptions& o, const ProgressCo
   st.residual_blocks = stages.residuals.blocks;
   st.transform_blocks = stages.transforms.blocks;
   st.stage_seconds = c.seconds;
-  if (c.caching == EncoderCaching::kOneShot) {  // last: `stages` refers to the moved stage
+  const std::vector<int32_t>& map = stages.key_frame.encoding.input_of_coded;
+  // Last, as `stages` refers to it: a one-shot encoder hands its residual stage's frames over.
+  if (c.caching == EncoderCaching::kOneShot) {
     recon.positions = std::move(c.residuals->result.reconstruction);
     c.residuals.reset();
   } else {
     recon.positions = stages.residuals.reconstruction;
+  }
+  if (!map.empty()) {  // coded in the codec's vertex order: results in the input's
+    recon = ToInputOrder(recon, map, anim.triangles);
+    result.partition = ToInputOrder(result.partition, map);
+    result.weights = ToInputOrder(result.weights, map);
+    result.input_of_coded = map;
   }
   st.seconds = SecondsSince(start);
   progress.Report(1.0, "done");
