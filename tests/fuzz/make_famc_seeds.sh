@@ -2,9 +2,11 @@
 # Regenerates the .famc seeds of tests/fuzz/corpus/{decode,probe} with the real encoder:
 #   bash tests/fuzz/make_famc_seeds.sh path/to/famc
 # Inputs: tests/support/synthetic.h WavySheet(6, 6, false) and WavySheet(4, 3, true), written as
-# OBJ + PC2 by the Python below (same formula). The encoder writes the current format version
-# (2): the seeds are named *_v2.famc; the format-1 seeds (sheet_*.famc without suffix) were made by
-# the version-1 encoder and are kept as they are.
+# OBJ + PC2 by the Python below (same formula). The seeds named *_v2.famc were made when the
+# encoder always wrote format 2 (it now writes format 1 unless a format-2 tool is chosen, so
+# sheet_dct_v2 and the like come out as format 1 today); the format-1 seeds without a suffix were
+# made by the first encoder and are kept as they are, like sheet_context_order.famc and
+# sheet_codec_order.famc (copies of the golden streams with key-frame variants 2 and 3).
 set -euo pipefail
 famc=${1:?usage: make_famc_seeds.sh FAMC_EXECUTABLE}
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
