@@ -165,7 +165,7 @@ Status DecodeSegments(DecodeSetup& setup, const DecoderOptions& options,
       setup.parsed.container,
       setup.geometry,
       setup.predictor,
-      static_cast<double>(options.limits.max_transforms_per_byte),
+      options.limits.max_transforms_per_byte,
       setup.residual_tools ? &*setup.residual_tools : nullptr,
       setup.trajectory_tools ? &*setup.trajectory_tools : nullptr,
       setup.out.barycentres};
