@@ -1,10 +1,10 @@
 // Golden .famc files of every released format version (tests/fixtures/golden/vN): each must keep
-// decoding to exactly the committed frames. Regenerate the CURRENT version's files (only on a
-// deliberate format change, with a new version folder) with FAMC_UPDATE_GOLDEN=1; older
-// versions' files are never rewritten (this library no longer writes them). A format addition
-// that old streams still decode (e.g. a new key-frame variant) adds cases and generates only
-// those, with FAMC_UPDATE_GOLDEN=1 and --gtest_filter naming them; the older files stay as they
-// are. sheet_improved, sheet_original and sample6_improved have the edgebreaker key frame with
+// decoding to exactly the committed frames. Committed files are never rewritten: a deliberate
+// format change gets a new version folder and new cases, generated with FAMC_UPDATE_GOLDEN=1 and
+// --gtest_filter naming only them (the variable rewrites every case the filter lets run). A format
+// addition that old streams still decode (e.g. a new key-frame variant) adds cases and generates
+// only those, with FAMC_UPDATE_GOLDEN=1 and --gtest_filter naming them; the older files stay as
+// they are. sheet_improved, sheet_original and sample6_improved have the edgebreaker key frame with
 // the symbol-coded order (variant 1); sheet_context_order the context-coded order (variant 2);
 // sheet_codec_order the codec's order (variant 3).
 #include <gtest/gtest.h>
@@ -62,7 +62,7 @@ TEST_P(GoldenStream, DecodesToTheCommittedFrames) {
   const fs::path dir = testing::FixturesDir() / "golden" / ("v" + std::to_string(g.version));
   const fs::path stream = dir / (std::string(g.name) + ".famc");
   const fs::path frames = dir / (std::string(g.name) + ".pc2");
-  if (std::getenv("FAMC_UPDATE_GOLDEN") && g.version == kFormatVersion) {
+  if (std::getenv("FAMC_UPDATE_GOLDEN")) {  // with --gtest_filter naming the new cases only
     fs::create_directories(dir);
     auto enc = EncodeAnimation(GoldenInput(g), GoldenOptions(g));
     ASSERT_TRUE(enc.ok()) << enc.status().ToString();
@@ -112,7 +112,11 @@ TEST_P(GoldenStream, TheEncoderWritesTheCaseInItsVersion) {
   EXPECT_EQ(info->version, g.version);
   auto dec = Decode(enc->bytes);
   ASSERT_TRUE(dec.ok()) << dec.status().ToString();
-  EXPECT_EQ(dec->animation.positions, enc->reconstruction.positions);
+  const Animation decoded_order =
+      enc->input_of_coded.empty()
+          ? enc->reconstruction
+          : ToCodecOrder(enc->reconstruction, enc->input_of_coded, enc->reconstruction.triangles);
+  EXPECT_EQ(dec->animation.positions, decoded_order.positions);
 }
 
 void AllTools(EncoderOptions& o) {
