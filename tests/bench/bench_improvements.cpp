@@ -34,9 +34,9 @@
 #include <vector>
 
 #include "famc/io.h"
-#include "improvements_support.h"
 #include "famc/rd_curve.h"
 #include "famc/rd_sweep.h"
+#include "improvements_support.h"
 #include "test_data.h"
 
 namespace {
@@ -81,8 +81,10 @@ std::vector<Config> MainConfigs(bool fair) {
       {"3.5 cross-product", "original", only(&Improvements::cross_product)},
   };
   if (fair) {
-    configs.push_back({"original without barycentre removal", "", with(Improvements::None(), false)});
-    configs.push_back({"improved without barycentre removal", "", with(Improvements::All(), false)});
+    configs.push_back(
+        {"original without barycentre removal", "", with(Improvements::None(), false)});
+    configs.push_back(
+        {"improved without barycentre removal", "", with(Improvements::All(), false)});
   }
   return configs;
 }
@@ -215,8 +217,8 @@ void TableRows(std::ostringstream& md, const std::vector<Row>& rows, const std::
     if (r.method == method)
       md << "| " << r.sequence << " | " << r.config << " | " << r.reference << " | "
          << SpreadText(r.kg_table2) << " | " << SpreadText(r.sted_table2) << " | "
-         << SpreadText(r.kg_bd) << " | " << SpreadText(r.sted_bd) << " | "
-         << std::lround(r.seconds) << " |\n";
+         << SpreadText(r.kg_bd) << " | " << SpreadText(r.sted_bd) << " | " << std::lround(r.seconds)
+         << " |\n";
 }
 
 // The improved fair front's KG at the paper's Table 1 rates, against the adjusted FAMC.
@@ -232,8 +234,8 @@ void Table1Rows(std::ostringstream& md, const std::vector<Run>& runs,
     for (const RdCurvePoint& p : paper->adjusted_kg) {
       const double kg = DistortionAt(front, p.rate);
       char line[160];
-      std::snprintf(line, sizeof line, "| %s | %.2f | %.2f | %s | %s |\n", sequence.c_str(),
-                    p.rate, p.distortion, std::isfinite(kg) ? std::to_string(kg).c_str() : "n/a",
+      std::snprintf(line, sizeof line, "| %s | %.2f | %.2f | %s | %s |\n", sequence.c_str(), p.rate,
+                    p.distortion, std::isfinite(kg) ? std::to_string(kg).c_str() : "n/a",
                     std::isfinite(kg) ? std::to_string(kg / p.distortion).c_str() : "n/a");
       md << line;
     }
@@ -316,8 +318,8 @@ bool Sweep(const std::string& sequence, const std::shared_ptr<const famc::Animat
       }
       const double seconds =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      runs.push_back({sequence, config.name, static_cast<uint64_t>(seed),
-                      std::move(result->points), seconds});
+      runs.push_back(
+          {sequence, config.name, static_cast<uint64_t>(seed), std::move(result->points), seconds});
       std::fprintf(stderr, "%s, %s, seed %d: %zu points, %.1f s\n", sequence.c_str(),
                    config.name.c_str(), seed, runs.back().points.size(), seconds);
     }
@@ -395,8 +397,7 @@ int main(int argc, char** argv) {
     }
   }
   const std::string fixed_text =
-      "Grid per configuration: clusters {" + ListText(fixed_grid.cluster_counts) +
-      "} x qr {0, " +
+      "Grid per configuration: clusters {" + ListText(fixed_grid.cluster_counts) + "} x qr {0, " +
       ListText(std::vector<int32_t>(fixed_grid.qr_values.begin(), fixed_grid.qr_values.end())) +
       "}, qt = qr + 2 (10 for qr = 0), qw = 6.";
   const std::string fair_text =
@@ -404,9 +405,9 @@ int main(int argc, char** argv) {
       (fair_grid.cluster_counts.empty() ? std::string("by vertex count: 8, 24, 64")
                                         : "{" + ListText(fair_grid.cluster_counts) + "}") +
       ", qr 0 and " +
-      (fair_grid.qr_values.empty()
-           ? std::string("5..13")
-           : ListText(std::vector<int32_t>(fair_grid.qr_values.begin(), fair_grid.qr_values.end()))) +
+      (fair_grid.qr_values.empty() ? std::string("5..13")
+                                   : ListText(std::vector<int32_t>(fair_grid.qr_values.begin(),
+                                                                   fair_grid.qr_values.end()))) +
       ", qt and qw by coordinate descent, qw in " + std::to_string(fair_grid.qw_min) + ".." +
       std::to_string(fair_grid.qw_max) + "), the codec's default residual coding.";
 
@@ -445,8 +446,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "cannot write %s\n", csv_path.c_str());
     return 1;
   }
-  const std::string block = Markdown(rows, fair_runs, done, fair ? fair_text : "",
-                                     fixed ? fixed_text : "", seeds, total);
+  const std::string block =
+      Markdown(rows, fair_runs, done, fair ? fair_text : "", fixed ? fixed_text : "", seeds, total);
   if (!WriteMarkdown(md_path, block)) {
     std::fprintf(stderr, "cannot write %s\n", md_path.c_str());
     return 1;

@@ -46,9 +46,11 @@ double Lerp(const RdCurvePoint& a, const RdCurvePoint& b, double rate) {
 std::vector<RdCurvePoint> ClipCurve(const std::vector<RdCurvePoint>& c, double lo, double hi) {
   std::vector<RdCurvePoint> out;
   for (size_t i = 0; i < c.size(); ++i) {
-    if (i > 0 && c[i - 1].rate < lo && c[i].rate > lo) out.push_back({lo, Lerp(c[i - 1], c[i], lo)});
+    if (i > 0 && c[i - 1].rate < lo && c[i].rate > lo)
+      out.push_back({lo, Lerp(c[i - 1], c[i], lo)});
     if (c[i].rate >= lo && c[i].rate <= hi) out.push_back(c[i]);
-    if (i > 0 && c[i - 1].rate < hi && c[i].rate > hi) out.push_back({hi, Lerp(c[i - 1], c[i], hi)});
+    if (i > 0 && c[i - 1].rate < hi && c[i].rate > hi)
+      out.push_back({hi, Lerp(c[i - 1], c[i], hi)});
   }
   return out;
 }

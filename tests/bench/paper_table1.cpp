@@ -37,8 +37,10 @@ int main(int argc, char** argv) {
   const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
   if (j.is_discarded()) return Fail(std::string(argv[2]) + " is not JSON");
   const nlohmann::json* front = nullptr;
-  if (j.contains("front")) front = &j["front"];
-  else if (j.contains(side) && j[side].contains("front")) front = &j[side]["front"];
+  if (j.contains("front"))
+    front = &j["front"];
+  else if (j.contains(side) && j[side].contains("front"))
+    front = &j[side]["front"];
   if (!front || !front->is_array()) return Fail("no \"front\" array in " + std::string(argv[2]));
   std::vector<famc::RdCurvePoint> curve;
   for (const auto& p : *front) {

@@ -43,8 +43,8 @@ void ExpectValid(const LayerDecomposition& d, int32_t n) {
     for (int32_t u : d.ContextOf(v)) {
       ASSERT_GE(u, 0);
       ASSERT_LT(u, n);
-      EXPECT_LT(position[u], position[v]) << "context vertex " << u << " of " << v
-                                          << " is decoded after it";
+      EXPECT_LT(position[u], position[v])
+          << "context vertex " << u << " of " << v << " is decoded after it";
       EXPECT_LE(d.layer_of_vertex[u], d.layer_of_vertex[v]);
     }
   }

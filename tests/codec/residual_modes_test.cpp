@@ -14,8 +14,8 @@
 namespace famc {
 namespace {
 
-constexpr ResidualMode kCoded[] = {ResidualMode::kDct,  ResidualMode::kTemporal,
-                                   ResidualMode::kLift, ResidualMode::kLd,
+constexpr ResidualMode kCoded[] = {ResidualMode::kDct,   ResidualMode::kTemporal,
+                                   ResidualMode::kLift,  ResidualMode::kLd,
                                    ResidualMode::kDctLd, ResidualMode::kLiftLd};
 
 // A smooth residual field over the sheet (what skinning leaves on a bending surface), plus a
@@ -25,8 +25,8 @@ struct Segment {
   int32_t n = sheet.vertex_count;
   int32_t frames = 21;
   std::vector<double> target, prediction;
-  ResidualTools tools = BuildResidualTools(n, sheet.triangles, sheet.frame(0), 6,
-                                           LdWeights::kUniform);
+  ResidualTools tools =
+      BuildResidualTools(n, sheet.triangles, sheet.frame(0), 6, LdWeights::kUniform);
   Segment() {
     target.resize(static_cast<size_t>(frames) * n * 3);
     prediction.resize(target.size());
@@ -46,8 +46,8 @@ struct Segment {
 std::vector<uint8_t> Encode(const Segment& s, const ResidualSegmentParams& p,
                             std::vector<float>& out, ResidualBlockCounts* counts = nullptr) {
   std::vector<double> decoded(s.target.size());
-  auto payload = EncodeResidualSegment(s.n, s.frames, s.target, s.prediction, p, &s.tools,
-                                       decoded, counts);
+  auto payload =
+      EncodeResidualSegment(s.n, s.frames, s.target, s.prediction, p, &s.tools, decoded, counts);
   out.resize(decoded.size());
   for (size_t i = 0; i < decoded.size(); ++i)
     out[i] = static_cast<float>(s.prediction[i] + decoded[i]);

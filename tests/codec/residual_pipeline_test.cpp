@@ -5,8 +5,8 @@
 
 #include <algorithm>
 #include <cstring>
-#include <string>
 #include <numeric>
+#include <string>
 
 #include "famc/decoder.h"
 #include "famc/encoder.h"
@@ -19,10 +19,9 @@
 namespace famc {
 namespace {
 
-constexpr ResidualMode kModes[] = {ResidualMode::kDct,   ResidualMode::kTemporal,
-                                   ResidualMode::kLift,  ResidualMode::kLd,
-                                   ResidualMode::kDctLd, ResidualMode::kLiftLd,
-                                   ResidualMode::kAuto};
+constexpr ResidualMode kModes[] = {
+    ResidualMode::kDct,   ResidualMode::kTemporal, ResidualMode::kLift, ResidualMode::kLd,
+    ResidualMode::kDctLd, ResidualMode::kLiftLd,   ResidualMode::kAuto};
 
 EncoderOptions Options(ResidualMode mode, bool improved) {
   EncoderOptions o = improved ? EncoderOptions{} : EncoderOptions::Original();
@@ -141,8 +140,7 @@ TEST_P(SharedSequenceRoundTrip, EveryResidualModeDecodesToTheEncodersFrames) {
 INSTANTIATE_TEST_SUITE_P(Shared, SharedSequenceRoundTrip,
                          ::testing::Values("cow", "dance", "chicken-crossing", "horse-gallop",
                                            "crane", "face-poses", "eagle", "walking-cat",
-                                           "openfamc-dance", "openfamc-dog",
-                                           "openfamc-handstand"),
+                                           "openfamc-dance", "openfamc-dog", "openfamc-handstand"),
                          [](const auto& info) {
                            std::string name = info.param;
                            std::replace(name.begin(), name.end(), '-', '_');

@@ -141,7 +141,8 @@ StatusOr<StreamHeader> ParseHeader(std::span<const uint8_t> bytes, uint16_t vers
     coded.ld_layers = layers;
     if (const Status s = CheckOption(coded, *FindOption("ld_layers")); !s.ok())
       return CorruptDataError("header: " + s.message());
-    if (weights > 1) return UnsupportedError("header: unknown LD weights " + std::to_string(weights));
+    if (weights > 1)
+      return UnsupportedError("header: unknown LD weights " + std::to_string(weights));
     if (flags > 7) return UnsupportedError("header: unknown flags " + std::to_string(flags));
     h.ld_layers = layers;
     h.ld_weights = static_cast<LdWeights>(weights);

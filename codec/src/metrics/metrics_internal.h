@@ -7,9 +7,9 @@
 #include <span>
 #include <vector>
 
+#include "core/mesh_edges.h"
 #include "famc/animation.h"
 #include "famc/metrics.h"
-#include "core/mesh_edges.h"
 
 namespace famc::metrics_internal {
 

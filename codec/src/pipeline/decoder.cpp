@@ -36,8 +36,7 @@ struct Parsed {
 StatusOr<Parsed> ParseStream(std::span<const uint8_t> bytes, const Limits& limits) {
   Parsed p;
   FAMC_ASSIGN_OR_RETURN(p.container, ParseContainer(bytes, kFormatVersion));
-  FAMC_ASSIGN_OR_RETURN(p.header,
-                        ParseHeader(p.container.header, p.container.version, limits));
+  FAMC_ASSIGN_OR_RETURN(p.header, ParseHeader(p.container.header, p.container.version, limits));
   // The output must stay within a fixed multiple of the input (a corrupt frame or vertex count
   // must not allocate gigabytes from a few hundred bytes).
   const int64_t positions = int64_t{p.header.frame_count} * p.header.vertex_count * 3;
@@ -142,8 +141,8 @@ StatusOr<std::unique_ptr<DecodeSetup>> Prepare(std::span<const uint8_t> bytes,
     setup->trajectory_tools =
         BuildTrajectoryTools(h.cluster_count, out.cluster_adjacency, h.improvements.cross_product);
   if (p.container.version >= 2 && h.qr > 0 && ModeNeedsTools(h.residual_mode))
-    setup->residual_tools = BuildResidualTools(n_vertices, key.triangles, key.positions,
-                                               h.ld_layers, h.ld_weights);
+    setup->residual_tools =
+        BuildResidualTools(n_vertices, key.triangles, key.positions, h.ld_layers, h.ld_weights);
 
   Animation& anim = out.animation;
   anim.vertex_count = n_vertices;
@@ -160,15 +159,14 @@ StatusOr<std::unique_ptr<DecodeSetup>> Prepare(std::span<const uint8_t> bytes,
 Status DecodeSegments(DecodeSetup& setup, const DecoderOptions& options,
                       const SegmentObserver& observer, const FrameSink& sink) {
   const StreamHeader& h = setup.parsed.header;
-  const SegmentDecodeModel model{
-      h,
-      setup.parsed.container,
-      setup.geometry,
-      setup.predictor,
-      options.limits.max_transforms_per_byte,
-      setup.residual_tools ? &*setup.residual_tools : nullptr,
-      setup.trajectory_tools ? &*setup.trajectory_tools : nullptr,
-      setup.out.barycentres};
+  const SegmentDecodeModel model{h,
+                                 setup.parsed.container,
+                                 setup.geometry,
+                                 setup.predictor,
+                                 options.limits.max_transforms_per_byte,
+                                 setup.residual_tools ? &*setup.residual_tools : nullptr,
+                                 setup.trajectory_tools ? &*setup.trajectory_tools : nullptr,
+                                 setup.out.barycentres};
   const int32_t segments = h.segment_count();
   const size_t frame_size = static_cast<size_t>(h.vertex_count) * 3;
   std::vector<float>& positions = setup.out.animation.positions;

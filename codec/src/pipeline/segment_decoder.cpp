@@ -51,15 +51,14 @@ StatusOr<std::vector<Affine>> DecodeTransforms(const SegmentDecodeModel& model, 
                                                std::span<const uint8_t> trns, int32_t frames,
                                                SegmentBlockCounts* counts) {
   const StreamHeader& h = model.header;
-  TransformCodingParams tp{h.transform_step(), h.improvements.cross_product,
-                           h.cross_product_scale};
+  TransformCodingParams tp{h.transform_step(), h.improvements.cross_product, h.cross_product_scale};
   if (h.transform_ld) {
     if (!model.trajectory_tools) return InternalError("trajectory coding without its tools");
     tp.block_frames = h.dct_block;
     tp.neighbour_contexts = h.neighbour_contexts;
-    auto decoded = DecodeTrajectorySegment(trns, model.geometry, frames, tp,
-                                           *model.trajectory_tools,
-                                           counts ? &counts->transform : nullptr);
+    auto decoded =
+        DecodeTrajectorySegment(trns, model.geometry, frames, tp, *model.trajectory_tools,
+                                counts ? &counts->transform : nullptr);
     if (!decoded.ok())
       return CorruptDataError("chunk TRNS of segment " + std::to_string(s) + ": " +
                               decoded.status().message());

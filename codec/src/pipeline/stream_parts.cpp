@@ -68,8 +68,7 @@ void StoreCentredBlock(const DecodedAnimation& partial, int32_t first, int32_t f
     }
   StoreTransforms(moved, first, parts);
   std::vector<double> prediction(static_cast<size_t>(frames) * parts.vertex_count * 3);
-  PredictFrames(partial.animation.frame(0), partial.weights, moved, k_count, frames, prediction,
-                1);
+  PredictFrames(partial.animation.frame(0), partial.weights, moved, k_count, frames, prediction, 1);
   StoreResiduals(partial.animation, first, frames, prediction, parts);
 }
 

@@ -41,9 +41,9 @@ class CoefficientVectorCoder {
  private:
   int CountContext(double neighbour_count) const;
   std::vector<UnsignedCoder> count_;
-  std::vector<BinModel> zero_;         // [band][class]
-  std::vector<UnsignedCoder> level_;   // [band group][class]
-  std::vector<UnsignedCoder> last_;    // [band group][class]
+  std::vector<BinModel> zero_;        // [band][class]
+  std::vector<UnsignedCoder> level_;  // [band group][class]
+  std::vector<UnsignedCoder> last_;   // [band group][class]
 };
 
 // Single levels (one coordinate of one vertex in one frame) for the predictive coders: zero flag
@@ -51,7 +51,7 @@ class CoefficientVectorCoder {
 // (neighbour class, previous-frame class).
 class PredictiveLevelCoder {
  public:
-  static constexpr int kLayerClasses = 3;   // base without context, base with, removed
+  static constexpr int kLayerClasses = 3;  // base without context, base with, removed
   static constexpr int kPreviousClasses = 3;
   PredictiveLevelCoder();
   void Encode(BinEncoder& e, int64_t q, int layer_class, int neighbour_class, int previous_class);

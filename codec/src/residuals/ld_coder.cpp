@@ -42,8 +42,7 @@ int LayerClass(const LayerDecomposition& layers, int32_t v) {
 
 // Open-loop cost estimate of a predictor over the block: Σ log2(1 + |e - prediction| / step)
 // with the original residuals standing in for the decoded ones.
-double EstimateCost(const ResidualBlock& b, LdPredictor predictor,
-                    std::span<const double> zeros) {
+double EstimateCost(const ResidualBlock& b, LdPredictor predictor, std::span<const double> zeros) {
   double bits = 0;
   for (int32_t t = b.first; t < b.first + b.frames; ++t) {
     const FrameViews f = ViewsFor(b, t, zeros, b.target);
@@ -62,8 +61,7 @@ double EstimateCost(const ResidualBlock& b, LdPredictor predictor,
 // The walk shared by the encoder and the decoder; code(index, prediction, layer class, neighbour
 // class, previous class) returns the level of the coordinate at `index` (segment layout).
 template <typename Code>
-void WalkLdBlock(LdCoderState& state, const ResidualBlock& b, LdPredictor predictor,
-                 Code&& code) {
+void WalkLdBlock(LdCoderState& state, const ResidualBlock& b, LdPredictor predictor, Code&& code) {
   const LayerDecomposition& layers = *b.layers;
   const size_t frame_size = static_cast<size_t>(b.vertex_count) * 3;
   const std::vector<double> zeros(frame_size, 0.0);
@@ -77,8 +75,8 @@ void WalkLdBlock(LdCoderState& state, const ResidualBlock& b, LdPredictor predic
     int32_t previous = -1;
     for (int32_t v : layers.order) {
       double p[3];
-      PredictResidual(predictor, layers, *b.weights, v, current, f.reference,
-                      f.current_prediction, f.reference_prediction, p);
+      PredictResidual(predictor, layers, *b.weights, v, current, f.reference, f.current_prediction,
+                      f.reference_prediction, p);
       const std::span<const int32_t> context = layers.ContextOf(v);
       const int layer_class = b.neighbour_contexts ? LayerClass(layers, v) : 0;
       for (int a = 0; a < 3; ++a) {
@@ -123,7 +121,8 @@ void EncodeLdBlock(BinEncoder& enc, LdCoderState& state, const ResidualBlock& b,
   WalkLdBlock(state, b, static_cast<LdPredictor>(chosen),
               [&](size_t index, double prediction, int layer_class, int neighbour_class,
                   int previous_class) {
-                const int64_t q = DeadZoneQuantise(b.target[index] - prediction, b.step, b.rounding);
+                const int64_t q =
+                    DeadZoneQuantise(b.target[index] - prediction, b.step, b.rounding);
                 state.levels.Encode(enc, q, layer_class, neighbour_class, previous_class);
                 return q;
               });

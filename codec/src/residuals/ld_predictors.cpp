@@ -149,7 +149,8 @@ void PredictResidual(LdPredictor predictor, const LayerDecomposition& layers,
     // detail in the reference frame's local coordinates, then back with the current frame's.
     double local[3];
     for (int c = 0; c < 3; ++c)
-      local[c] = f_r[0 * 3 + c] * detail[0] + f_r[1 * 3 + c] * detail[1] + f_r[2 * 3 + c] * detail[2];
+      local[c] =
+          f_r[0 * 3 + c] * detail[0] + f_r[1 * 3 + c] * detail[1] + f_r[2 * 3 + c] * detail[2];
     for (int a = 0; a < 3; ++a)
       detail[a] = f_t[a * 3 + 0] * local[0] + f_t[a * 3 + 1] * local[1] + f_t[a * 3 + 2] * local[2];
   }

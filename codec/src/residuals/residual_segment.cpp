@@ -7,8 +7,8 @@
 
 #include "bitstream/byte_io.h"
 #include "residuals/ld_coder.h"
-#include "residuals/residual_coder.h"
 #include "residuals/ld_predictors.h"
+#include "residuals/residual_coder.h"
 #include "residuals/transform_coder.h"
 
 namespace famc {
@@ -105,8 +105,7 @@ std::vector<uint8_t> EncodeResidualSegment(int32_t vertex_count, int32_t frames,
                                            std::span<const double> target,
                                            std::span<const double> prediction,
                                            const ResidualSegmentParams& p,
-                                           const ResidualTools* tools,
-                                           std::span<double> decoded,
+                                           const ResidualTools* tools, std::span<double> decoded,
                                            ResidualBlockCounts* counts) {
   std::fill(decoded.begin(), decoded.end(), 0.0);
   ResidualBlock b = MakeBlock(vertex_count, p, tools, prediction, decoded);
@@ -204,8 +203,7 @@ int32_t ResidualSegmentDecoder::block_frames(int32_t index) const {
 }
 
 Status ResidualSegmentDecoder::DecodeBlock(std::span<const double> prediction,
-                                           std::span<double> decoded,
-                                           ResidualBlockCounts* counts) {
+                                           std::span<double> decoded, ResidualBlockCounts* counts) {
   State& s = state_.front();
   const int32_t index = s.next++;
   const std::string name = "chunk RESI block " + std::to_string(index);
@@ -257,10 +255,10 @@ Status ResidualSegmentDecoder::Finish() const {
   return Status::Ok();
 }
 
-Status DecodeResidualSegment(std::span<const uint8_t> payload, int32_t vertex_count,
-                             int32_t frames, std::span<const double> prediction,
-                             const ResidualSegmentParams& p, const ResidualTools* tools,
-                             std::span<double> decoded, ResidualBlockCounts* counts) {
+Status DecodeResidualSegment(std::span<const uint8_t> payload, int32_t vertex_count, int32_t frames,
+                             std::span<const double> prediction, const ResidualSegmentParams& p,
+                             const ResidualTools* tools, std::span<double> decoded,
+                             ResidualBlockCounts* counts) {
   ResidualSegmentDecoder decoder(payload, vertex_count, frames, p, tools);
   const size_t frame_size = static_cast<size_t>(vertex_count) * 3;
   for (int32_t index = 0; index < decoder.block_count(); ++index) {

@@ -86,8 +86,8 @@ class ResidualSegmentDecoder {
 
 // Decoder mirror; `tools` may be null, then any block needing them is an error. Errors name the
 // segment's block and what is wrong.
-Status DecodeResidualSegment(std::span<const uint8_t> payload, int32_t vertex_count,
-                             int32_t frames, std::span<const double> prediction,
+Status DecodeResidualSegment(std::span<const uint8_t> payload, int32_t vertex_count, int32_t frames,
+                             std::span<const double> prediction,
                              const ResidualSegmentParams& params, const ResidualTools* tools,
                              std::span<double> decoded, ResidualBlockCounts* counts = nullptr);
 

@@ -61,8 +61,8 @@ void TimeTransformer::Inverse(std::span<double> x) {
 std::vector<uint8_t> TimeTransformer::Bands(int n) const {
   std::vector<uint8_t> bands(n);
   for (int k = 0; k < n; ++k)
-    bands[k] = static_cast<uint8_t>(kind_ == TimeTransform::kLifting ? LiftingBandOf(k, n)
-                                                                     : DctBand(k));
+    bands[k] =
+        static_cast<uint8_t>(kind_ == TimeTransform::kLifting ? LiftingBandOf(k, n) : DctBand(k));
   return bands;
 }
 

@@ -101,7 +101,8 @@ Betas ChooseBetas(const ResidualBlock& b, const std::vector<double>& original,
   for (int a = 0; a < 3; ++a)
     for (int band = 0; band < kBands; ++band) {
       const double f = den[a][band] > 0 ? num[a][band] / den[a][band] : 0.0;
-      beta[a][band] = static_cast<uint8_t>(std::clamp<long>(std::lround(f * kBetaSteps), 0, kBetaSteps));
+      beta[a][band] =
+          static_cast<uint8_t>(std::clamp<long>(std::lround(f * kBetaSteps), 0, kBetaSteps));
     }
   return beta;
 }
@@ -127,15 +128,15 @@ void EncodeTransformBlock(BinEncoder& enc, TransformCoderState& state, const Res
     for (const auto& axis : beta)
       for (uint8_t value : axis) enc.EncodeBypassBits(value, kBetaBits);
   }
-  WalkBlock(b, kind, spatial, beta,
-            [&](int32_t v, int a, std::span<const double> prediction,
-                std::span<const double> neighbour_mean, double neighbour_count,
-                std::span<int64_t> q) {
-              const double* c = original.data() + (static_cast<size_t>(v) * 3 + a) * n;
-              for (int k = 0; k < n; ++k)
-                q[k] = DeadZoneQuantise(c[k] - prediction[k], b.step, b.rounding);
-              state.coefficients.Encode(enc, q, bands, neighbour_mean, neighbour_count);
-            });
+  WalkBlock(
+      b, kind, spatial, beta,
+      [&](int32_t v, int a, std::span<const double> prediction,
+          std::span<const double> neighbour_mean, double neighbour_count, std::span<int64_t> q) {
+        const double* c = original.data() + (static_cast<size_t>(v) * 3 + a) * n;
+        for (int k = 0; k < n; ++k)
+          q[k] = DeadZoneQuantise(c[k] - prediction[k], b.step, b.rounding);
+        state.coefficients.Encode(enc, q, bands, neighbour_mean, neighbour_count);
+      });
 }
 
 void DecodeTransformBlock(BinDecoder& dec, TransformCoderState& state, const ResidualBlock& b,

@@ -17,8 +17,7 @@ double Predict(const std::vector<double>& g, int32_t f, int a) {
 
 }  // namespace
 
-std::vector<double> FrameBarycentres(std::span<const float> positions, int32_t n,
-                                     int32_t frames) {
+std::vector<double> FrameBarycentres(std::span<const float> positions, int32_t n, int32_t frames) {
   std::vector<double> g(static_cast<size_t>(frames) * 3, 0.0);
   for (int32_t f = 0; f < frames; ++f) {
     double s[3] = {0, 0, 0};

@@ -53,7 +53,8 @@ ResidualTools PointTools(int32_t k_count, const std::vector<std::vector<int32_t>
       if (i > 0) context[c * points + i].push_back(c * points);
       if (c < static_cast<int32_t>(adjacency.size()))
         for (int32_t u : adjacency[c])
-          if (u >= 0 && u < k_count && rank[u] < rank[c]) context[c * points + i].push_back(u * points + i);
+          if (u >= 0 && u < k_count && rank[u] < rank[c])
+            context[c * points + i].push_back(u * points + i);
     }
   l.context_offset.assign(n + 1, 0);
   for (int32_t v = 0; v < n; ++v)
@@ -161,8 +162,7 @@ std::vector<uint8_t> EncodeTrajectorySegment(std::span<const Affine> fitted,
   ByteWriter out;
   const std::vector<uint8_t> first_bytes =
       EncodeResidualSegment(k_count * points, frames, first_target,
-                            Positions(g, frames, points, false), sp, &tools.points, first,
-                            counts);
+                            Positions(g, frames, points, false), sp, &tools.points, first, counts);
   out.PutVarint(first_bytes.size());
   out.PutBytes(first_bytes);
   if (points == 3) {
@@ -201,8 +201,8 @@ StatusOr<std::vector<Affine>> DecodeTrajectorySegment(std::span<const uint8_t> p
   FAMC_ASSIGN_OR_RETURN(const std::span<const uint8_t> first_bytes, r.GetBytes(first_size));
   std::vector<double> first(static_cast<size_t>(frames) * k_count * points * 3), fourth;
   FAMC_RETURN_IF_ERROR(DecodeResidualSegment(first_bytes, k_count * points, frames,
-                                             Positions(g, frames, points, false), sp,
-                                             &tools.points, first, counts)
+                                             Positions(g, frames, points, false), sp, &tools.points,
+                                             first, counts)
                            .WithContext("control points"));
   if (points == 3) {
     fourth.resize(static_cast<size_t>(frames) * k_count * 3);
