@@ -214,6 +214,7 @@ StatusOr<WeightsStage> RunWeightsStage(const Animation& anim, const KeyFrameStag
                               transforms.transforms, wp, context.threads);
   out.payload = enc.Finish();
   out.predictor = SkinningPredictor(fit_key, out.weights, s.cluster_count);
+  // out.prediction is still empty, so PredictionOf computes every frame into it (its scratch).
   if (keep_prediction)
     PredictionOf(transforms, out, 1, anim.frame_count - 1, context.threads, out.prediction);
   return out;
