@@ -37,8 +37,6 @@ find_package(nlohmann_json REQUIRED)
 add_executable(bench_scaling ${CMAKE_CURRENT_SOURCE_DIR}/bench_scaling.cpp)
 target_link_libraries(bench_scaling PRIVATE nlohmann_json::nlohmann_json)
 famc_test_defines(bench_scaling)
-target_compile_definitions(bench_scaling PRIVATE
-                           FAMC_MAKE_SAMPLE_PATH="$<TARGET_FILE:famc-make-sample>")
 add_dependencies(bench_scaling famc famc-make-sample famc_sample)
 add_test(NAME bench_smoke.bench_scaling COMMAND bench_scaling --smoke)
 set_tests_properties(bench_smoke.bench_scaling PROPERTIES LABELS bench TIMEOUT 300)

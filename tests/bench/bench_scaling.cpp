@@ -127,7 +127,8 @@ int main(int argc, char** argv) {
     cow = false;
   }
   fs::create_directories(work);
-  const std::string famc = FAMC_CLI_PATH, make_sample = FAMC_MAKE_SAMPLE_PATH;
+  const std::string famc = famc::testing::paths::FamcCli(),
+                    make_sample = famc::testing::paths::MakeSample();
 
   std::vector<Input> inputs;
   if (smoke) inputs.push_back({"sample", famc::testing::SampleInput()});

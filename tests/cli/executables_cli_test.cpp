@@ -12,9 +12,12 @@
 #include <string>
 #include <vector>
 
+#include "test_paths.h"
+
 namespace {
 
 namespace fs = std::filesystem;
+namespace paths = famc::testing::paths;
 
 struct Executable {
   std::string name;
@@ -25,18 +28,14 @@ struct Executable {
 
 std::vector<Executable> Executables() {
   std::vector<Executable> list = {
-      {"famc", FAMC_CLI_PATH, "encode in.pc2 --output", "encode in.pc2 --output out.famc"},
-      {"famc-make-sample", FAMC_MAKE_SAMPLE_PATH, "", "out.pc2"},
+      {"famc", paths::FamcCli(), "encode in.pc2 --output", "encode in.pc2 --output out.famc"},
+      {"famc-make-sample", paths::MakeSample(), "", "out.pc2"},
+      {"famc-inspector", paths::Inspector(), "--frame", "--screenshot shot.png"},
+      {"famc-play", paths::Player(), "in.famc --size", "in.famc --capture 0 out.png"},
+      {"famc-bench", paths::Bench(), "--out", "--sequences sample --out results"},
   };
-#ifdef FAMC_INSPECTOR_PATH
-  list.push_back({"famc-inspector", FAMC_INSPECTOR_PATH, "--frame", "--screenshot shot.png"});
-#endif
-#ifdef FAMC_PLAY_PATH
-  list.push_back({"famc-play", FAMC_PLAY_PATH, "in.famc --size", "in.famc --capture 0 out.png"});
-#endif
-#ifdef FAMC_BENCH_PATH
-  list.push_back({"famc-bench", FAMC_BENCH_PATH, "--out", "--sequences sample --out results"});
-#endif
+  // An executable that this configuration does not build has no path.
+  std::erase_if(list, [](const Executable& exe) { return exe.path.empty(); });
   return list;
 }
 
@@ -115,7 +114,7 @@ INSTANTIATE_TEST_SUITE_P(AllExecutables, ExecutableCliTest, ::testing::ValuesIn(
 
 TEST(MakeSampleCliTest, HelpDoesNotCreateAFolderNamedHelp) {
   // The old famc-make-sample took any first argument as its output path.
-  const Executable exe{"famc-make-sample", FAMC_MAKE_SAMPLE_PATH, "", ""};
+  const Executable exe{"famc-make-sample", paths::MakeSample(), "", ""};
   const RunResult run = RunIn(exe, "--help");
   EXPECT_EQ(run.exit_code, 0);
   EXPECT_TRUE(run.written.empty()) << run.written.front();
@@ -123,7 +122,7 @@ TEST(MakeSampleCliTest, HelpDoesNotCreateAFolderNamedHelp) {
 
 TEST(MakeSampleCliTest, WritesTheSampleWhenTheArgumentsAreValid) {
   // The counterpart of the refusals: the same folder check sees what a valid run writes.
-  const Executable exe{"famc-make-sample", FAMC_MAKE_SAMPLE_PATH, "", ""};
+  const Executable exe{"famc-make-sample", paths::MakeSample(), "", ""};
   const RunResult run = RunIn(exe, "out.pc2");
   EXPECT_EQ(run.exit_code, 0) << run.err;
   EXPECT_EQ(run.written.size(), 2u);  // out.pc2 and out.obj

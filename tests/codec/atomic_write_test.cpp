@@ -142,7 +142,7 @@ TEST_F(AtomicWriteTest, WriteMeshFrameLeavesNoTemporary) {
 }
 
 TEST_F(AtomicWriteTest, CliDecodeRefusesToWriteOverItsInput) {
-  const fs::path cli = FAMC_CLI_PATH;
+  const fs::path cli = famc::testing::paths::FamcCli();
   if (!fs::exists(cli)) FAMC_SKIP_OR_FAIL("the famc CLI is not built: " << cli);
   EncoderOptions options;
   options.threads = 1;

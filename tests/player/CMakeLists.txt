@@ -7,9 +7,6 @@ foreach(src ${FAMC_PLAYER_TEST_SOURCES})
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE famc::player GTest::gtest GTest::gtest_main)
   famc_test_defines(${name})
-  target_compile_definitions(${name} PRIVATE
-    FAMC_PLAYER_PATH="$<TARGET_FILE:famc-play>"
-    FAMC_PLAYER_BASELINES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/baselines")
   add_dependencies(${name} famc-play famc_sample)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
                        PROPERTIES FIXTURES_REQUIRED shared_data LABELS gui RESOURCE_LOCK display)

@@ -58,8 +58,8 @@ TEST_F(CaptureTest, FrameMatchesBaseline) {
   ASSERT_TRUE(image.ok()) << image.status().ToString();
   EXPECT_EQ(image->width, 320);
   EXPECT_EQ(image->height, 240);
-  const auto baseline =
-      std::filesystem::path(FAMC_PLAYER_BASELINES_DIR) / "sample_frame30_cluster.png";
+  const auto baseline = std::filesystem::path(famc::testing::paths::PlayerBaselinesDir()) /
+                        "sample_frame30_cluster.png";
   if (const char* update = std::getenv("FAMC_UPDATE_BASELINES"); update && update[0] == '1') {
     ASSERT_TRUE(WritePng(baseline, *image).ok());
     GTEST_SKIP() << "baseline rewritten: " << baseline;

@@ -45,7 +45,7 @@ struct CommandResult {
 
 // Runs famc-play with `args` (already shell-quoted where needed).
 inline CommandResult RunPlayer(const std::string& args) {
-  const std::string command = std::string("'") + FAMC_PLAYER_PATH + "' " + args + " 2>&1";
+  const std::string command = std::string("'") + paths::Player() + "' " + args + " 2>&1";
   CommandResult r;
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return r;

@@ -1,4 +1,4 @@
-// Running the real `famc` executable (FAMC_CLI_PATH) from CLI tests, as a user would.
+// Running the real `famc` executable (paths::FamcCli()) from CLI tests, as a user would.
 #pragma once
 
 #include <sys/wait.h>
@@ -9,6 +9,8 @@
 #include <fstream>
 #include <iterator>
 #include <string>
+
+#include "test_paths.h"
 
 namespace famc::testing {
 
@@ -31,7 +33,7 @@ inline CliResult RunFamc(const std::string& args) {
       fs::temp_directory_path() /
       ("famc_cli_err_" + std::to_string(getpid()) + "_" + std::to_string(serial++));
   const std::string command =
-      std::string("'") + FAMC_CLI_PATH + "' " + args + " 2>'" + err_file.string() + "'";
+      std::string("'") + paths::FamcCli() + "' " + args + " 2>'" + err_file.string() + "'";
   CliResult result;
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return result;

@@ -7,16 +7,16 @@
 #include <optional>
 #include <string>
 
+#include "test_paths.h"
+
 namespace famc::testing {
 
-inline std::filesystem::path FixturesDir() { return FAMC_TEST_FIXTURES_DIR; }
-inline std::filesystem::path BuildDir() { return FAMC_TEST_BUILD_DIR; }
-inline std::filesystem::path SampleInput() {
-  return std::filesystem::path(FAMC_TEST_BUILD_DIR) / "sample" / "sample.pc2";
-}
+inline std::filesystem::path FixturesDir() { return paths::FixturesDir(); }
+inline std::filesystem::path BuildDir() { return paths::BuildDir(); }
+inline std::filesystem::path SampleInput() { return BuildDir() / "sample" / "sample.pc2"; }
 inline std::filesystem::path SharedDataDir() {
   if (const char* env = std::getenv("FAMC_SHARED_DATA")) return env;
-  return FAMC_TEST_SHARED_DATA_DIR;
+  return paths::SharedDataDir();
 }
 
 // Path of a shared sequence: the unpacked folder for .tar.xz sequences (build/data/NAME), or the
@@ -54,8 +54,8 @@ inline bool MissingPrerequisiteFails() {
   } while (false)
 
 // Skips (under CI: fails) the current test with a message naming the missing sequence.
-#define FAMC_REQUIRE_SHARED_SEQUENCE(var, name)                                        \
-  auto var##_opt = ::famc::testing::SharedSequence(name);                              \
-  if (!var##_opt)                                                                      \
+#define FAMC_REQUIRE_SHARED_SEQUENCE(var, name)                                                 \
+  auto var##_opt = ::famc::testing::SharedSequence(name);                                       \
+  if (!var##_opt)                                                                               \
     FAMC_SKIP_OR_FAIL("../shared/data/" << name << " is not available (set FAMC_SHARED_DATA)"); \
   const std::filesystem::path var = *var##_opt

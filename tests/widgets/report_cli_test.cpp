@@ -23,7 +23,7 @@ namespace {
 using Run = famc::testing::ProcessRun;
 
 Run RunInspector(const QStringList& arguments, const QString& settings_dir) {
-  return famc::testing::RunProgram(FAMC_INSPECTOR_PATH, arguments, settings_dir);
+  return famc::testing::RunProgram(famc::testing::paths::Inspector(), arguments, settings_dir);
 }
 
 }  // namespace
@@ -52,14 +52,16 @@ class ReportCliTest : public QObject {
 
   void writesPdfReportHeadless() {
     const std::filesystem::path sample = famc::testing::SampleInput();
-    if (!std::filesystem::exists(sample)) FAMC_QSKIP_OR_FAIL("the bundled sample is not built (famc_sample)");
+    if (!std::filesystem::exists(sample))
+      FAMC_QSKIP_OR_FAIL("the bundled sample is not built (famc_sample)");
     QTemporaryDir dir;
     const QString pdf = dir.filePath("report.pdf");
     const Run run = RunInspector(
         {"--report", pdf, QString::fromStdString(sample.string()), "--qr", "6"}, dir.path());
     QVERIFY2(run.exit_code == 0, qPrintable(run.output));
     QCOMPARE(famc::testing::FileHead(pdf, 4), QByteArray("%PDF"));
-    if (!famc::testing::HasPoppler()) FAMC_QSKIP_OR_FAIL("pdfinfo/pdftoppm (poppler-utils) not installed");
+    if (!famc::testing::HasPoppler())
+      FAMC_QSKIP_OR_FAIL("pdfinfo/pdftoppm (poppler-utils) not installed");
     // Page 1, the worst frame, the median frame and the curve, the RD chart.
     QVERIFY(famc::testing::PdfPageCount(pdf) >= 3);
     const QStringList pages = famc::testing::RenderPdfPages(pdf, dir.path());
@@ -117,7 +119,8 @@ class ReportCliTest : public QObject {
 
   void writesHtmlReportWithChosenFrames() {
     const std::filesystem::path sample = famc::testing::SampleInput();
-    if (!std::filesystem::exists(sample)) FAMC_QSKIP_OR_FAIL("the bundled sample is not built (famc_sample)");
+    if (!std::filesystem::exists(sample))
+      FAMC_QSKIP_OR_FAIL("the bundled sample is not built (famc_sample)");
     QTemporaryDir dir;
     const QString html = dir.filePath("report.html");
     const Run run = RunInspector({"--report", html, "--report-frames", "0,2", "--report-no-rd",

@@ -56,7 +56,8 @@ class SidecarParamsTest : public QObject {
 
   void windowSidecarRepeatsTheStreamByteForByte() {
     QFETCH(QString, input);
-    if (input.isEmpty()) FAMC_QSKIP_OR_FAIL("the shared sequence cow is not available (FAMC_UNPACKED_DATA)");
+    if (input.isEmpty())
+      FAMC_QSKIP_OR_FAIL("the shared sequence cow is not available (FAMC_UNPACKED_DATA)");
     QTemporaryDir dir;
     InspectorWindow window(famc::widgets::ReadAnimationLoader());
     famc::EncoderOptions options = window.encodePanel()->options();
@@ -85,8 +86,8 @@ class SidecarParamsTest : public QObject {
 
     const QString stream = dir.filePath("c.famc");
     const ProcessRun encode = RunProgram(
-        FAMC_CLI_PATH, {"encode", input, "-o", stream, "--params", dir.filePath("x.json"), "-q"},
-        dir.path());
+        famc::testing::paths::FamcCli(),
+        {"encode", input, "-o", stream, "--params", dir.filePath("x.json"), "-q"}, dir.path());
     QVERIFY2(encode.exit_code == 0, qPrintable(encode.output));
     const QByteArray bytes = ReadAll(stream);
     QCOMPARE(static_cast<size_t>(bytes.size()), result->bytes.size());
@@ -101,7 +102,7 @@ class SidecarParamsTest : public QObject {
     QTemporaryDir dir;
     const QString png = dir.filePath("x.png");
     const QString inspector_stream = dir.filePath("i.famc");
-    const ProcessRun inspector = RunProgram(FAMC_INSPECTOR_PATH,
+    const ProcessRun inspector = RunProgram(famc::testing::paths::Inspector(),
                                             {Sample(), "--qt", "10", "--clusters", "40", "--export",
                                              png, "--save-stream", inspector_stream},
                                             dir.path());
@@ -122,7 +123,7 @@ class SidecarParamsTest : public QObject {
     reproduce.removeFirst();
     QCOMPARE(reproduce, QStringList({"encode", Sample(), "-o", dir.filePath("x.famc"), "--params",
                                      dir.filePath("x.json")}));
-    ProcessRun encode = RunProgram(FAMC_CLI_PATH, reproduce << "-q", dir.path());
+    ProcessRun encode = RunProgram(famc::testing::paths::FamcCli(), reproduce << "-q", dir.path());
     QVERIFY2(encode.exit_code == 0, qPrintable(encode.output));
     QVERIFY2(ReadAll(dir.filePath("x.famc")) == expected,
              "famc encode --params x.json differs from the inspector's stream");
@@ -130,7 +131,7 @@ class SidecarParamsTest : public QObject {
     // point (EncodePanel::DefaultOptions: its qr and qw; qt and the cluster count are the flags').
     const famc::EncoderOptions start = famc::widgets::EncodePanel::DefaultOptions();
     const QString from_flags = dir.filePath("d.famc");
-    encode = RunProgram(FAMC_CLI_PATH,
+    encode = RunProgram(famc::testing::paths::FamcCli(),
                         {"encode", Sample(), "-o", from_flags, "--qr", QString::number(start.qr),
                          "--qw", QString::number(start.qw), "--qt", "10", "--clusters", "40", "-q"},
                         dir.path());
@@ -140,8 +141,8 @@ class SidecarParamsTest : public QObject {
 
   void inspectorSaveStreamNeedsAPath() {
     QTemporaryDir dir;
-    const ProcessRun inspector =
-        RunProgram(FAMC_INSPECTOR_PATH, {"--save-stream", dir.filePath("i.famc")}, dir.path());
+    const ProcessRun inspector = RunProgram(famc::testing::paths::Inspector(),
+                                            {"--save-stream", dir.filePath("i.famc")}, dir.path());
     QCOMPARE(inspector.exit_code, 2);
     QVERIFY2(inspector.output.contains("--save-stream needs a PATH"), qPrintable(inspector.output));
     QVERIFY(!QFile::exists(dir.filePath("i.famc")));
