@@ -62,8 +62,9 @@ class ReportCliTest : public QObject {
     QCOMPARE(famc::testing::FileHead(pdf, 4), QByteArray("%PDF"));
     if (!famc::testing::HasPoppler())
       FAMC_QSKIP_OR_FAIL("pdfinfo/pdftoppm (poppler-utils) not installed");
-    // Page 1, the worst frame, the median frame and the curve, the RD chart.
-    QVERIFY(famc::testing::PdfPageCount(pdf) >= 3);
+    // Page 1, the worst frame, the median frame and the curve, the RD chart: one page each (page
+    // 1's tables once overflowed onto a page of their own).
+    QCOMPARE(famc::testing::PdfPageCount(pdf), 4);
     const QStringList pages = famc::testing::RenderPdfPages(pdf, dir.path());
     QVERIFY(!pages.isEmpty());
     long coloured = 0;

@@ -19,13 +19,24 @@ QString Row(const QString& name, const QString& value) {
 
 QString Number(double value, int decimals) { return QString::number(value, 'f', decimals); }
 
-// One row per option of the table: its GUI label and value (as `famc options` prints it).
+// Every option of the table: its GUI label and value (as `famc options` prints it), two options
+// per row so that the table stays short enough for page 1 beside the measures.
 QString ParametersTable(const ReportSummary& c) {
+  auto cells = [&c](const OptionSpec& spec) {
+    return QString("<th align=\"left\">%1</th><td align=\"right\">%2</td>")
+        .arg(Escaped(spec.label),
+             Escaped(QString::fromStdString(FormatOptionValue(spec.get(c.options)))));
+  };
+  const auto& table = OptionTable();
   QString rows;
-  for (const OptionSpec& spec : OptionTable())
-    rows += Row(spec.label, QString::fromStdString(FormatOptionValue(spec.get(c.options))));
-  return "<h2>Parameters</h2>\n<table border=\"1\" cellspacing=\"0\" cellpadding=\"3\">\n" + rows +
-         "</table>\n";
+  for (size_t i = 0; i < table.size(); i += 2) {
+    rows += "<tr>" + cells(table[i]);
+    rows += i + 1 < table.size() ? cells(table[i + 1]) : QString("<td></td><td></td>");
+    rows += "</tr>\n";
+  }
+  return "<h2>Parameters</h2>\n<table border=\"1\" cellspacing=\"0\" cellpadding=\"3\" "
+         "width=\"100%\">\n" +
+         rows + "</table>\n";
 }
 
 QString MeasuresTable(const ReportSummary& c) {
@@ -43,8 +54,9 @@ QString MeasuresTable(const ReportSummary& c) {
   rows += Row("RMS displacement / bbox diagonal", QString::number(m.rms, 'g', 6));
   rows += Row("max displacement / bbox diagonal", QString::number(m.max, 'g', 6));
   rows += Row("encode time (s)", Number(s.seconds, 3));
-  return "<h2>Measures</h2>\n<table border=\"1\" cellspacing=\"0\" cellpadding=\"3\">\n" + rows +
-         "</table>\n";
+  return "<h2>Measures</h2>\n<table border=\"1\" cellspacing=\"0\" cellpadding=\"3\" "
+         "width=\"100%\">\n" +
+         rows + "</table>\n";
 }
 
 QString ChunkTable(const ChunkBytes& chunks) {
@@ -94,8 +106,9 @@ QString NewPageHeading(const QString& text) {
 
 QString HeatmapCaption(const ReportSummary& summary) {
   if (summary.heatmap_title.isEmpty()) return "no heat map";
-  return QString("decoded view coloured by %1 over %2 .. %3 (values above in the out-of-range "
-                 "colour)")
+  return QString(
+             "decoded view coloured by %1 over %2 .. %3 (values above in the out-of-range "
+             "colour)")
       .arg(summary.heatmap_title, QString::number(summary.heatmap_range.min, 'g', 4),
            QString::number(summary.heatmap_range.max, 'g', 4));
 }
@@ -110,27 +123,32 @@ QString Headline(const ReportSummary& s) {
   return "<p><b>" + Escaped(line) + "</b></p>\n";
 }
 
-// Page 1: the numbers on the left, the thumbnail and the chunk table on the right.
+// Page 1: the measures on the left, the thumbnail and the chunk table on the right, the
+// parameters across the page below them.
 QString FirstPage(const ReportSummary& summary, const ReportFigures& figures) {
   const QString input = summary.input_path.isEmpty() ? "(in-memory animation)" : summary.input_path;
-  QString html = QString("<p>Input: <code>%1</code><br>%2 vertices, %3 frames (numbered from 0)</p>\n")
-                     .arg(Escaped(input))
-                     .arg(summary.vertex_count)
-                     .arg(summary.frame_count);
+  QString html =
+      QString("<p>Input: <code>%1</code><br>%2 vertices, %3 frames (numbered from 0)</p>\n")
+          .arg(Escaped(input))
+          .arg(summary.vertex_count)
+          .arg(summary.frame_count);
   html += Headline(summary);
   // Smaller text, so that both tables and the thumbnail fit on one A4 page.
-  html += "<table width=\"100%\" cellspacing=\"0\" cellpadding=\"4\" style=\"font-size: 8pt\">"
-          "<tr>\n<td valign=\"top\">\n";
-  html += MeasuresTable(summary) + ParametersTable(summary);
+  html +=
+      "<table width=\"100%\" cellspacing=\"0\" cellpadding=\"4\" style=\"font-size: 8pt\">"
+      "<tr>\n<td valign=\"top\">\n";
+  html += MeasuresTable(summary);
   html += "</td>\n<td valign=\"top\">\n";
   if (figures.thumbnail) {
     html += "<h2>Worst frame</h2>\n";
-    html += Figure(*figures.thumbnail,
-                   QString("Decoded, frame %1; %2").arg(summary.worst_frame).arg(summary.heatmap_title),
-                   kThumbnailWidth);
+    html +=
+        Figure(*figures.thumbnail,
+               QString("Decoded, frame %1; %2").arg(summary.worst_frame).arg(summary.heatmap_title),
+               kThumbnailWidth);
   }
   html += ChunkTable(summary.stats.chunk_bytes);
-  html += "</td></tr></table>\n";
+  html +=
+      "</td></tr>\n<tr><td colspan=\"2\">\n" + ParametersTable(summary) + "</td></tr></table>\n";
   return html;
 }
 
@@ -143,7 +161,8 @@ StatusOr<QString> AssembleReportHtml(const ReportSummary& summary, const ReportF
     return InvalidArgumentError(std::string("report ") + what + " frame " + std::to_string(frame) +
                                 " is outside 0.." + std::to_string(summary.frame_count - 1));
   };
-  for (const auto& [frame, figure] : figures.views) FAMC_RETURN_IF_ERROR(check(frame, "screenshot"));
+  for (const auto& [frame, figure] : figures.views)
+    FAMC_RETURN_IF_ERROR(check(frame, "screenshot"));
   if (figures.worst_view || figures.magnified || figures.thumbnail) {
     FAMC_RETURN_IF_ERROR(check(summary.worst_frame, "worst"));
   }
@@ -188,9 +207,9 @@ StatusOr<QString> AssembleReportHtml(const ReportSummary& summary, const ReportF
   if (figures.frame_errors) {
     const QString heading = summary.frame_error_label + " per frame";
     html += figures.median_view ? "<h2>" + Escaped(heading) + "</h2>\n" : NewPageHeading(heading);
-    html += Figure(*figures.frame_errors,
-                   summary.frame_error_label + " per frame (dashed: the frames shown)",
-                   max_width_px);
+    html +=
+        Figure(*figures.frame_errors,
+               summary.frame_error_label + " per frame (dashed: the frames shown)", max_width_px);
   }
   if (figures.rd_chart) {
     html += NewPageHeading("Rate-distortion");
@@ -202,9 +221,9 @@ StatusOr<QString> AssembleReportHtml(const ReportSummary& summary, const ReportF
   if (!figures.views.empty()) {
     html += NewPageHeading("Further frames");
     for (const auto& [frame, figure] : figures.views) {
-      html += Figure(figure,
-                     QString("Frame %1: original (left), decoded (right); %2").arg(frame).arg(heatmap),
-                     max_width_px);
+      html += Figure(
+          figure, QString("Frame %1: original (left), decoded (right); %2").arg(frame).arg(heatmap),
+          max_width_px);
     }
   }
   html += "</body></html>\n";
