@@ -2,7 +2,10 @@
 // quantity, names, and the per-frame RMS curve.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
+#include <vector>
 
 #include "core_test_support.h"
 #include "famc/metrics.h"
@@ -169,6 +172,33 @@ TEST(HeatmapValuesTest, QuantileIgnoresNonFiniteValues) {
   EXPECT_EQ(Quantile(values, 0.5), 3.0);
   EXPECT_EQ(Quantile(values, 1.0), 5.0);
   EXPECT_EQ(Quantile({}, 0.5), 0.0);
+}
+
+// The reference: sort the finite values, take the value of rank round(q (n - 1)).
+double SortedQuantile(std::vector<float> values, double q) {
+  std::erase_if(values, [](float v) { return !std::isfinite(v); });
+  std::sort(values.begin(), values.end());
+  return values[static_cast<size_t>(q * static_cast<double>(values.size() - 1) + 0.5)];
+}
+
+TEST(HeatmapValuesTest, QuantileOfManyValuesIsExact) {
+  // Large enough for the histogram passes (> 2^14 values), with the shapes that stress them: a
+  // long tail, one far outlier that squeezes everything into the first bin, heavy ties, and
+  // non-finite values scattered through.
+  std::mt19937 random(7);
+  std::exponential_distribution<float> tail(1000.0f);
+  std::vector<std::vector<float>> cases(4);
+  for (int i = 0; i < 300000; ++i) cases[0].push_back(tail(random));
+  cases[1] = cases[0];
+  cases[1][12345] = 1e9f;
+  for (int i = 0; i < 300000; ++i) cases[2].push_back(static_cast<float>(i % 7));
+  cases[3] = cases[0];
+  for (size_t i = 0; i < cases[3].size(); i += 97) cases[3][i] = i % 2 ? std::nanf("") : -HUGE_VALF;
+  for (size_t c = 0; c < cases.size(); ++c) {
+    for (double q : {0.0, 0.01, 0.5, 0.9, 0.99, 0.999, 1.0}) {
+      EXPECT_EQ(Quantile(cases[c], q), SortedQuantile(cases[c], q)) << "case " << c << " q " << q;
+    }
+  }
 }
 
 TEST(HeatmapValuesTest, ColourMapsFollowTheQuantityAndPolicy) {

@@ -131,9 +131,9 @@ ScalarRange HeatmapRange(const EncodeOutcome& outcome, const HeatmapSettings& se
 
 StatusOr<HeatmapQuantity> ParseHeatmapQuantity(const QString& text) {
   const std::pair<const char*, HeatmapQuantity> names[] = {
-      {"none", HeatmapQuantity::kNone},          {"displacement", HeatmapQuantity::kDisplacement},
-      {"sted", HeatmapQuantity::kLocalSted},     {"temporal", HeatmapQuantity::kTemporalError},
-      {"cluster", HeatmapQuantity::kClusterId},  {"w0", HeatmapQuantity::kOwnWeight}};
+      {"none", HeatmapQuantity::kNone},         {"displacement", HeatmapQuantity::kDisplacement},
+      {"sted", HeatmapQuantity::kLocalSted},    {"temporal", HeatmapQuantity::kTemporalError},
+      {"cluster", HeatmapQuantity::kClusterId}, {"w0", HeatmapQuantity::kOwnWeight}};
   for (const auto& [name, quantity] : names) {
     if (text == name || text == HeatmapQuantityName(quantity)) return quantity;
   }
@@ -143,9 +143,9 @@ StatusOr<HeatmapQuantity> ParseHeatmapQuantity(const QString& text) {
 
 StatusOr<RangePolicy> ParseRangePolicy(const QString& text) {
   const std::pair<const char*, RangePolicy> names[] = {
-      {"robust", RangePolicy::kRobust}, {"global", RangePolicy::kGlobal},
+      {"robust", RangePolicy::kRobust},  {"global", RangePolicy::kGlobal},
       {"frame", RangePolicy::kPerFrame}, {"per_frame", RangePolicy::kPerFrame},
-      {"fixed", RangePolicy::kFixed},   {"symmetric", RangePolicy::kSymmetric}};
+      {"fixed", RangePolicy::kFixed},    {"symmetric", RangePolicy::kSymmetric}};
   for (const auto& [name, policy] : names) {
     if (text == name) return policy;
   }
@@ -155,8 +155,7 @@ StatusOr<RangePolicy> ParseRangePolicy(const QString& text) {
 
 ColourMap ColourMapFor(const HeatmapSettings& settings) {
   if (settings.quantity == HeatmapQuantity::kClusterId) return ColourMap::kCategorical;
-  return settings.range == RangePolicy::kSymmetric ? ColourMap::kDiverging
-                                                   : ColourMap::kSequential;
+  return settings.range == RangePolicy::kSymmetric ? ColourMap::kDiverging : ColourMap::kSequential;
 }
 
 double ColourMapPosition(double value, const ScalarRange& range, bool log_scale, bool reversed) {
@@ -183,16 +182,40 @@ int64_t CountOutOfRange(std::span<const float> values, const ScalarRange& range)
 }
 
 double Quantile(std::span<const float> values, double q) {
-  std::vector<float> finite;
-  finite.reserve(values.size());
+  // Exact selection without sorting a copy of every value: a histogram pass finds the bin that
+  // holds the value of the wanted rank, and nth_element runs on that bin's values only.
+  size_t finite = 0;
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (float v : values) {
-    if (std::isfinite(v)) finite.push_back(v);
+    if (!std::isfinite(v)) continue;
+    ++finite;
+    lo = std::min(lo, static_cast<double>(v));
+    hi = std::max(hi, static_cast<double>(v));
   }
-  if (finite.empty()) return 0.0;
-  const auto rank = static_cast<size_t>(
-      std::clamp(q, 0.0, 1.0) * static_cast<double>(finite.size() - 1) + 0.5);
-  std::nth_element(finite.begin(), finite.begin() + static_cast<ptrdiff_t>(rank), finite.end());
-  return finite[rank];
+  if (finite == 0) return 0.0;
+  if (lo == hi) return lo;
+  size_t rank =
+      static_cast<size_t>(std::clamp(q, 0.0, 1.0) * static_cast<double>(finite - 1) + 0.5);
+  constexpr int kBins = 4096;
+  const double scale = kBins / (hi - lo);
+  // Monotone in v, so each bin holds a contiguous run of the sorted values.
+  auto bin = [&](float v) {
+    return std::min(kBins - 1, static_cast<int>((static_cast<double>(v) - lo) * scale));
+  };
+  std::vector<size_t> counts(kBins, 0);
+  for (float v : values) {
+    if (std::isfinite(v)) ++counts[bin(v)];
+  }
+  int chosen = 0;
+  while (rank >= counts[chosen]) rank -= counts[chosen++];
+  std::vector<float> candidates;
+  candidates.reserve(counts[chosen]);
+  for (float v : values) {
+    if (std::isfinite(v) && bin(v) == chosen) candidates.push_back(v);
+  }
+  std::nth_element(candidates.begin(), candidates.begin() + static_cast<ptrdiff_t>(rank),
+                   candidates.end());
+  return candidates[rank];
 }
 
 QString HeatmapTitle(HeatmapQuantity quantity) {

@@ -94,8 +94,9 @@ ColourMap ColourMapFor(const HeatmapSettings& settings);
 double ColourMapPosition(double value, const ScalarRange& range, bool log_scale, bool reversed);
 // How many of `values` lie outside `range` (below min or above max; non-finite ones too).
 int64_t CountOutOfRange(std::span<const float> values, const ScalarRange& range);
-// The `q`-quantile (0..1) of the finite values, by selection (nth_element on a copy); 0 when
-// there are none.
+// The `q`-quantile (0..1) of the finite values: the value of rank round(q (n - 1)), exact; 0 when
+// there are none. Histogram passes narrow the search to a small part of the values, so a map of
+// every vertex and frame costs a few linear passes, not a sort of a copy.
 double Quantile(std::span<const float> values, double q);
 
 // The per-frame RMS of the displacement map (|p - p̂| / bbox diagonal), one value per frame;
