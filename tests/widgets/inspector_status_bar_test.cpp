@@ -80,6 +80,28 @@ class InspectorStatusBarTest : public QObject {
     QCOMPARE(bar.encodeStatusLabel()->text(), QString("Saved /tmp/x.png"));
   }
 
+  void progressIsCoalescedToAFewRepaintsPerSecond() {
+    // A burst of progress (as the encoder reports it) reaches the bar once, with the latest value,
+    // after the interval: not one synchronous repaint per report.
+    EncodeController controller;
+    InspectorStatusBar bar;
+    bar.followEncoding(&controller);
+    emit controller.encodeStarted(1);
+    QVERIFY(!bar.encodeProgressBar()->isHidden());
+    for (int percent = 1; percent <= 40; ++percent)
+      emit controller.progressChanged(percent, percent < 40 ? "transforms" : "residuals");
+    QCOMPARE(bar.encodeProgressBar()->value(), 0);
+    QTRY_COMPARE_WITH_TIMEOUT(bar.encodeProgressBar()->value(), 40,
+                              10 * InspectorStatusBar::progressIntervalMs());
+    QCOMPARE(bar.encodeStatusLabel()->text(), QString("Encoding: residuals"));
+    // Progress that arrives after the result does not overwrite the result's summary.
+    emit controller.progressChanged(90, "error analysis");
+    bar.notify("Encoded");
+    bar.encodeProgressBar()->setVisible(false);
+    QTest::qWait(2 * InspectorStatusBar::progressIntervalMs());
+    QCOMPARE(bar.encodeStatusLabel()->text(), QString("Encoded"));
+  }
+
   void showsTheCodecsError() {
     EncodeController controller;
     InspectorStatusBar bar;

@@ -43,6 +43,19 @@ InspectorStatusBar::InspectorStatusBar(QWidget* parent) : QStatusBar(parent) {
   addPermanentWidget(encode_status_);
   addPermanentWidget(encode_progress_);
   addPermanentWidget(load_progress_);
+  progress_timer_.setSingleShot(true);
+  progress_timer_.setInterval(progressIntervalMs());
+  connect(&progress_timer_, &QTimer::timeout, this, &InspectorStatusBar::ApplyPendingProgress);
+}
+
+void InspectorStatusBar::ApplyPendingProgress() {
+  if (pending_.encode_percent >= 0 && !encode_progress_->isHidden()) {
+    encode_progress_->setValue(pending_.encode_percent);
+    encode_status_->setText(tr("Encoding: %1").arg(pending_.encode_stage));
+  }
+  if (pending_.load_percent >= 0 && !load_progress_->isHidden())
+    load_progress_->setValue(pending_.load_percent);
+  pending_ = {};
 }
 
 void InspectorStatusBar::followSession(const InspectionSession* session) {
@@ -79,11 +92,15 @@ void InspectorStatusBar::ShowDescription() {
 
 void InspectorStatusBar::followLoading(const AnimationOpener* opener) {
   connect(opener, &AnimationOpener::loadStarted, this, [this](const QString& path) {
+    pending_.load_percent = -1;
     load_progress_->setValue(0);
     load_progress_->setVisible(true);
     info_label_->setText(tr("Loading %1...").arg(path));
   });
-  connect(opener, &AnimationOpener::progressChanged, load_progress_, &QProgressBar::setValue);
+  connect(opener, &AnimationOpener::progressChanged, this, [this](int percent) {
+    pending_.load_percent = percent;
+    if (!progress_timer_.isActive()) progress_timer_.start();
+  });
   connect(opener, &AnimationOpener::loadFinished, this, [this](bool ok) {
     load_progress_->setVisible(false);
     if (!ok) ShowDescription();  // the previous animation stays
@@ -93,14 +110,16 @@ void InspectorStatusBar::followLoading(const AnimationOpener* opener) {
 void InspectorStatusBar::followEncoding(const EncodeController* controller) {
   controller_ = controller;
   connect(controller, &EncodeController::encodeStarted, this, [this] {
+    pending_.encode_percent = -1;
     encode_progress_->setValue(0);
     encode_progress_->setVisible(true);
     encode_status_->setText(tr("Encoding..."));
   });
   connect(controller, &EncodeController::progressChanged, this,
           [this](int percent, const QString& stage) {
-            encode_progress_->setValue(percent);
-            encode_status_->setText(tr("Encoding: %1").arg(stage));
+            pending_.encode_percent = percent;
+            pending_.encode_stage = stage;
+            if (!progress_timer_.isActive()) progress_timer_.start();
           });
   connect(controller, &EncodeController::resultReady, this,
           [this] { encode_progress_->setVisible(controller_->isBusy()); });
