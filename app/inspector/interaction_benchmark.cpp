@@ -109,6 +109,16 @@ class Benchmark {
     return 1;
   }
 
+  // Ends a step of the run: notes the meter's longest stalls in it under `name`, then resets it.
+  void EndStep(widgets::StallMeter& meter, const std::string& name) {
+    step_stalls_.push_back({name, meter.longestWallMs(), meter.longestCpuMs()});
+    meter.reset();
+  }
+  struct StepStall {
+    std::string step;
+    double wall_ms, cpu_ms;
+  };
+
   InspectorWindow& window_;
   InteractionBenchmarkOptions options_;
   DecodedViewWatch watch_;
@@ -119,6 +129,7 @@ class Benchmark {
   bool cancel_hit_running_ = false;  // the older job was still running at the newer change
   int vertices_ = 0, frames_ = 0, clusters_ = 0, threads_ = 0;
   std::vector<Change> changes_;
+  std::vector<StepStall> step_stalls_;  // "load", then each control, "cancel", "playback"
 };
 
 bool Benchmark::TimeChange(Change& change, const std::function<void()>& set,
@@ -191,7 +202,7 @@ int Benchmark::Run(const QString& path) {
   }
   first_view_s_ = clock.nsecsElapsed() / 1e9;
   load_stall_ms_ = meter.longestWallMs();
-  meter.reset();
+  EndStep(meter, "load");
 
   const std::shared_ptr<const EncodeOutcome> first = controller->lastResult();
   vertices_ = first->decoded->vertex_count;
@@ -228,12 +239,14 @@ int Benchmark::Run(const QString& path) {
                     " did not reach the view: " + encode_error_.value_or("timeout"));
       }
     }
+    EndStep(meter, control.name);
   }
 
   const int other_qr = panel->qrSlider()->value() == controls[0].a ? controls[0].b : controls[0].a;
   if (!TimeCancel(clusters + 1, other_qr, 300))
     return Fail("a change during a cluster-count change did not reach the view: " +
                 encode_error_.value_or("timeout"));
+  EndStep(meter, "cancel");
 
   const int renders_before = window_.decodedView()->renderCount();
   QElapsedTimer playing;
@@ -244,8 +257,13 @@ int Benchmark::Run(const QString& path) {
   window_.timeline()->pause();
   playback_fps_ =
       (window_.decodedView()->renderCount() - renders_before) / (playing.nsecsElapsed() / 1e9);
-  max_stall_ms_ = meter.longestWallMs();
-  max_stall_cpu_ms_ = meter.longestCpuMs();
+  EndStep(meter, "playback");
+  max_stall_ms_ = max_stall_cpu_ms_ = 0;
+  for (const StepStall& s : step_stalls_) {
+    if (s.step == "load") continue;
+    max_stall_ms_ = std::max(max_stall_ms_, s.wall_ms);
+    max_stall_cpu_ms_ = std::max(max_stall_cpu_ms_, s.cpu_ms);
+  }
   Print();
   return 0;
 }
@@ -264,6 +282,8 @@ void Benchmark::Print() const {
                         {"playback_fps", playback_fps_},
                         {"cancel_ms", cancel_ms_},
                         {"cancel_hit_running_job", cancel_hit_running_}};
+    for (const StepStall& s : step_stalls_)
+      j["stall_ms_by_step"][s.step] = {{"wall", s.wall_ms}, {"cpu", s.cpu_ms}};
     for (const Change& c : changes_) {
       j[c.name + "_change_s"] = c.median();
       j[c.name + "_change_runs"] = {
@@ -284,7 +304,10 @@ void Benchmark::Print() const {
   }
   std::printf("max_stall_ms %.1f (GUI-thread CPU %.1f ms; before the first view %.1f ms)\n",
               max_stall_ms_, max_stall_cpu_ms_, load_stall_ms_);
-  std::printf("playback_fps %.1f\n", playback_fps_);
+  std::printf("stall_ms by step (wall / GUI-thread CPU):");
+  for (const StepStall& s : step_stalls_)
+    std::printf(" %s %.1f / %.1f", s.step.c_str(), s.wall_ms, s.cpu_ms);
+  std::printf("\nplayback_fps %.1f\n", playback_fps_);
   std::printf(
       "cancel_ms %.1f (a qr change 300 ms into a cluster-count change, until the newer job "
       "started; the older one %s)\n",

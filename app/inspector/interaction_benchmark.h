@@ -8,7 +8,9 @@
 // the new outcome's animation); then a qr change 300 ms into a cluster-count change (cancel_ms:
 // until the older job has stopped and the newer started); then 2 s of playback (playback_fps:
 // decoded-view renders per second). max_stall_ms is the longest GUI event-loop stall
-// (famc::widgets::StallMeter) from the first decoded view to the end; load_stall_ms the one before.
+// (famc::widgets::StallMeter) from the first decoded view to the end; load_stall_ms the one before;
+// stall_ms_by_step the longest stall (wall and GUI-thread CPU) of each step, to tell which one
+// holds max_stall_ms.
 // Figures are printed to stdout, as text or as one JSON object. GUI thread only.
 #pragma once
 

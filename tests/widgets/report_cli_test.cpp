@@ -10,6 +10,7 @@
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QTest>
+#include <algorithm>
 #include <filesystem>
 
 #include "famc/io.h"
@@ -99,6 +100,14 @@ class ReportCliTest : public QObject {
       QVERIFY(runs["seconds"].toArray()[0].toDouble() >= runs["encode_s"].toArray()[0].toDouble());
     }
     QVERIFY(j["max_stall_ms"].toDouble() >= 0);
+    // The longest stall of each step; max_stall_ms is the largest after the first view.
+    const QJsonObject stalls = j["stall_ms_by_step"].toObject();
+    double largest = 0;
+    for (const char* step : {"load", "qr", "qt", "clusters", "cancel", "playback"}) {
+      QVERIFY2(stalls.contains(step), step);
+      if (QString(step) != "load") largest = std::max(largest, stalls[step]["wall"].toDouble());
+    }
+    QCOMPARE(j["max_stall_ms"].toDouble(), largest);
     QVERIFY(j["playback_fps"].toDouble() > 0);
     QVERIFY(j["cancel_ms"].toDouble() >= 0);
   }
