@@ -23,7 +23,8 @@ add_library(famc_test_paths STATIC ${CMAKE_CURRENT_BINARY_DIR}/test_paths.cpp)
 set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/test_paths.cpp PROPERTIES GENERATED TRUE)
 target_include_directories(famc_test_paths PUBLIC ${FAMC_TESTS_DIR}/support)
 
-function(famc_test_defines target)
+# The tests' support headers and this build's paths (support/test_paths.h) for `target`.
+function(famc_test_support target)
   target_link_libraries(${target} PRIVATE famc_test_paths)
 endfunction()
 
@@ -54,7 +55,7 @@ foreach(src ${FAMC_CODEC_TEST_SOURCES})
   target_link_libraries(${name} PRIVATE famc::codec GTest::gtest GTest::gtest_main Eigen3::Eigen
                                         nlohmann_json::nlohmann_json)
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/codec/src)
-  famc_test_defines(${name})
+  famc_test_support(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
                        PROPERTIES FIXTURES_REQUIRED shared_data LABELS codec)
 endforeach()
@@ -73,7 +74,7 @@ foreach(src ${FAMC_CLI_TEST_SOURCES})
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE famc::codec GTest::gtest GTest::gtest_main
                                         nlohmann_json::nlohmann_json)
-  famc_test_defines(${name})
+  famc_test_support(${name})
   add_dependencies(${name} famc famc_sample)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
                        PROPERTIES FIXTURES_REQUIRED shared_data LABELS cli)
@@ -137,7 +138,7 @@ if(FAMC_BUILD_GUI)
     add_executable(${name} ${src})
     set_target_properties(${name} PROPERTIES AUTOMOC ON)
     target_link_libraries(${name} PRIVATE famc::widgets Qt6::Test)
-    famc_test_defines(${name})
+    famc_test_support(${name})
     add_dependencies(${name} famc_sample)
     # With Xvfb each test has an X server of its own, so the GUI tests run in parallel (their
     # responsiveness checks count GUI-thread CPU time, not wall time, so load does not fail them);
@@ -173,7 +174,7 @@ endif()
 # arguments are valid): the executables that this configuration builds.
 add_executable(executables_cli_test cli/executables_cli_test.cpp)
 target_link_libraries(executables_cli_test PRIVATE GTest::gtest GTest::gtest_main)
-famc_test_defines(executables_cli_test)
+famc_test_support(executables_cli_test)
 add_dependencies(executables_cli_test famc famc-make-sample)
 foreach(exe famc-inspector famc-play famc-bench)
   if(TARGET ${exe})

@@ -12,9 +12,14 @@ namespace {
 
 QString Escaped(const QString& text) { return text.toHtmlEscaped(); }
 
-QString Row(const QString& name, const QString& value) {
-  return QString("<tr><th align=\"left\">%1</th><td align=\"right\">%2</td></tr>\n")
+// One name/value pair: a header cell and a right-aligned value cell.
+QString Cells(const QString& name, const QString& value) {
+  return QString("<th align=\"left\">%1</th><td align=\"right\">%2</td>")
       .arg(Escaped(name), Escaped(value));
+}
+
+QString Row(const QString& name, const QString& value) {
+  return "<tr>" + Cells(name, value) + "</tr>\n";
 }
 
 QString Number(double value, int decimals) { return QString::number(value, 'f', decimals); }
@@ -23,9 +28,7 @@ QString Number(double value, int decimals) { return QString::number(value, 'f', 
 // per row so that the table stays short enough for page 1 beside the measures.
 QString ParametersTable(const ReportSummary& c) {
   auto cells = [&c](const OptionSpec& spec) {
-    return QString("<th align=\"left\">%1</th><td align=\"right\">%2</td>")
-        .arg(Escaped(spec.label),
-             Escaped(QString::fromStdString(FormatOptionValue(spec.get(c.options)))));
+    return Cells(spec.label, QString::fromStdString(FormatOptionValue(spec.get(c.options))));
   };
   const auto& table = OptionTable();
   QString rows;

@@ -5,7 +5,7 @@
 // progress of the EncodeController; once the session shows its result, the encode time or the
 // rate control's summary; or the codec's error) with a progress bar, and the load's progress bar.
 // notify() puts a one-off message (e.g. "Saved PATH") in the encode label. Progress reaches the
-// bars and the stage label at most every progressInterval() (QProgressBar::setValue repaints at
+// bars and the stage label at most every progressIntervalMs() (QProgressBar::setValue repaints at
 // once, and a window with OpenGL views composes all of itself on every repaint: on a software
 // renderer, progress at the encoder's rate took as much CPU as the encoder). GUI thread only.
 #pragma once
