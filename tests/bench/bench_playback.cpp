@@ -6,7 +6,7 @@
 // the decoded view as the difference overlay. Frames are played as the
 // inspector does (setFrame on both views, new scalars, Qt's coalesced repaint); the next frame
 // starts once VTK has rendered this one in both views and the window is composed (render
-// counters and QOpenGLWidget::frameSwapped). Reports
+// counters and famc::widgets::VtkViewWidget::frameSwapped). Reports
 // frames per second (a frame = both views updated and rendered), and mean and worst frame time.
 //
 // Usage (needs an X server):
@@ -195,7 +195,7 @@ int main(int argc, char** argv) {
   const int right_renders_before = right->renderCount();
   // One frame: set it on both views (each schedules a repaint, as the inspector's timeline
   // does), then let the event loop paint. The frame is done when both views have rendered it
-  // (VTK render counters) and the window has been composed (QOpenGLWidget::frameSwapped); only
+  // (VTK render counters) and the window has been composed (famc::widgets::VtkViewWidget::frameSwapped); only
   // then does the next frame start. A watchdog fails the run if a frame never renders.
   int next = 0;
   int left_target = 0, right_target = 0;
@@ -238,8 +238,8 @@ int main(int argc, char** argv) {
     }
     QTimer::singleShot(0, advance);
   };
-  QObject::connect(left, &QOpenGLWidget::frameSwapped, on_swapped);
-  QObject::connect(right, &QOpenGLWidget::frameSwapped, on_swapped);
+  QObject::connect(left, &famc::widgets::VtkViewWidget::frameSwapped, on_swapped);
+  QObject::connect(right, &famc::widgets::VtkViewWidget::frameSwapped, on_swapped);
   const double cpu_before = ProcessCpuSeconds();
   wall.start();
   QTimer::singleShot(0, advance);

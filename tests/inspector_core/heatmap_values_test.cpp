@@ -135,6 +135,38 @@ TEST(HeatmapValuesTest, RobustRangeEndsAtThe99thPercentileNotAtTheOutlier) {
   EXPECT_LE(above, 11);
 }
 
+TEST(HeatmapValuesTest, SummarisedMapsGiveTheSameRangeAsAScanUnderEveryPolicy) {
+  auto scanned = OutlierOutcome();
+  scanned->maps.displacement[7] = std::nanf("");
+  scanned->maps.local_sted.assign(1000, 0.0f);  // constant map: the range is widened
+  scanned->maps.temporal_ted = scanned->maps.displacement;
+  scanned->maps.temporal_ted[3] = -2.0f;
+  auto summarised = std::make_shared<EncodeOutcome>(*scanned);
+  SummariseMaps(*summarised);
+  ASSERT_TRUE(summarised->map_summaries[0].valid);
+  EXPECT_FLOAT_EQ(summarised->map_summaries[0].max, 100.0f);
+  {  // the range is read from the summary, not from a scan
+    EncodeOutcome altered = *summarised;
+    altered.map_summaries[0].p99 = 5.0;
+    EXPECT_EQ(HeatmapRange(altered, HeatmapSettings{}, 0).max, 5.0);
+  }
+  for (HeatmapQuantity quantity : {HeatmapQuantity::kDisplacement, HeatmapQuantity::kLocalSted,
+                                   HeatmapQuantity::kTemporalError}) {
+    for (RangePolicy policy : {RangePolicy::kRobust, RangePolicy::kGlobal, RangePolicy::kPerFrame,
+                               RangePolicy::kSymmetric}) {
+      for (bool log_scale : {false, true}) {
+        HeatmapSettings settings{.quantity = quantity, .range = policy, .log_scale = log_scale};
+        const ScalarRange expected = HeatmapRange(*scanned, settings, 3);
+        const ScalarRange got = HeatmapRange(*summarised, settings, 3);
+        EXPECT_EQ(got.min, expected.min) << HeatmapQuantityName(quantity) << " "
+                                         << RangePolicyName(policy) << " log " << log_scale;
+        EXPECT_EQ(got.max, expected.max) << HeatmapQuantityName(quantity) << " "
+                                         << RangePolicyName(policy) << " log " << log_scale;
+      }
+    }
+  }
+}
+
 TEST(HeatmapValuesTest, LogScaleRangeStartsAboveZero) {
   auto outcome = OutlierOutcome();
   outcome->maps.displacement[0] = 0.0f;  // a perfect vertex

@@ -142,8 +142,7 @@ class AnimationViewTest : public QObject {
     QCOMPARE(wrong_size.code(), famc::StatusCode::kInvalidArgument);
     QVERIFY(QString::fromStdString(wrong_size.message()).contains("vertices"));
     std::vector<float> values(sphere_->vertex_count, 0.0f);
-    QCOMPARE(view->setPointScalars(values, 1.0, 1.0).code(),
-             famc::StatusCode::kInvalidArgument);
+    QCOMPARE(view->setPointScalars(values, 1.0, 1.0).code(), famc::StatusCode::kInvalidArgument);
     QVERIFY(!view->hasPointScalars());
   }
 
@@ -157,6 +156,27 @@ class AnimationViewTest : public QObject {
     QVERIFY(QString::fromStdString(status.message()).contains("triangle 7"));
     QCOMPARE(view->frameCount(), 0);
     QVERIFY(!view->surfaceActor()->GetVisibility());
+  }
+
+  void newPositionsOnTheSameMeshAreCheckedAndBounded() {
+    auto view = MakeView();
+    const double old_min_x = view->animationBounds()[0];
+    const double width = view->animationBounds()[1] - old_min_x;
+    // Same mesh, positions moved by +10 along x: the connectivity stays, the bounds follow.
+    famc::Animation moved = *sphere_;
+    for (size_t i = 0; i < moved.positions.size(); i += 3) moved.positions[i] += 10.0f;
+    QVERIFY(view->setAnimation(std::make_shared<const famc::Animation>(moved)).ok());
+    QCOMPARE(view->surface()->GetNumberOfPolys(), vtkIdType(sphere_->triangles.size()));
+    QVERIFY(std::abs(view->animationBounds()[0] - (old_min_x + 10.0)) < 1e-4);
+    QVERIFY(std::abs((view->animationBounds()[1] - view->animationBounds()[0]) - width) < 1e-4);
+    // Same mesh with one non-finite coordinate: refused with the full check's message.
+    moved.positions[3 * 5 + 1] = std::nanf("");
+    const famc::Status status =
+        view->setAnimation(std::make_shared<const famc::Animation>(std::move(moved)));
+    QVERIFY(!status.ok());
+    QVERIFY2(QString::fromStdString(status.message()).contains("vertex 5"),
+             status.message().c_str());
+    QCOMPARE(view->frameCount(), 0);
   }
 
   void boundsCoverAllFrames() {

@@ -11,6 +11,7 @@
 #include <QMouseEvent>
 #include <QTest>
 #include <QWheelEvent>
+#include <QWindow>
 
 #include "famc/widgets/vtk_view_widget.h"
 #include "gui_test_support.h"
@@ -97,6 +98,60 @@ class VtkViewWidgetTest : public QObject {
     QCOMPARE(image.size(), QSize(qRound(410 * ratio), qRound(250 * ratio)));
     QCOMPARE(view->renderWindow()->GetSize()[0], qRound(410 * ratio));
     QCOMPARE(view->renderWindow()->GetSize()[1], qRound(250 * ratio));
+  }
+
+  void screenshotWorksBeforeTheViewIsShown() {
+    auto view = MakeSphereView();
+    view->resize(200, 120);
+    QVERIFY(!view->isVisible());
+    const QImage image = view->screenshot();
+    QCOMPARE(image.size(), QSize(200, 120) * view->devicePixelRatioF());
+    const QColor background = famc::testing::BackgroundColour(kBackground);
+    QVERIFY(famc::testing::MaxChannelDifference(image.pixel(image.width() / 2, image.height() / 2),
+                                                background.rgb()) > 3);
+    QVERIFY(famc::testing::MaxChannelDifference(image.pixel(0, 0) | 0xff000000u,
+                                                background.rgb()) <= 3);
+  }
+
+  void scaledScreenshotIsTheSamePictureLarger() {
+    auto view = MakeSphereView();
+    QVERIFY(famc::testing::ShowAndWait(*view, QSize(160, 100)));
+    const QImage small = view->screenshot();
+    const QImage large = view->screenshot(2);
+    QCOMPARE(large.size(), small.size() * 2);
+    QCOMPARE(view->size(), QSize(160, 100));  // the widget was not resized for it
+    QVERIFY(view->screenshot(3).isNull());
+    // Downsampled, the large picture matches the small one but for edge pixels.
+    const QImage reduced =
+        large.scaled(small.size(), Qt::IgnoreAspectRatio, Qt::SmoothTransformation);
+    const long differing = famc::testing::CountDifferentPixels(reduced, small, 24);
+    QVERIFY2(differing < small.width() * small.height() / 20,
+             qPrintable(QString("%1 pixels differ").arg(differing)));
+    // The interactor is back at the widget's size (event positions are flipped by it).
+    QCOMPARE(view->interactor()->GetSize()[1], qRound(100 * view->devicePixelRatioF()));
+  }
+
+  void clickOnTheNativeWindowReachesTheWidget() {
+    auto view = MakeSphereView();
+    QVERIFY(famc::testing::ShowAndWait(*view));
+    // The view's native child window (an OpenGL surface below the view's own window).
+    QWindow* native = nullptr;
+    for (QWindow* window : QGuiApplication::allWindows()) {
+      if (window->surfaceType() == QSurface::OpenGLSurface &&
+          view->windowHandle()->isAncestorOf(window)) {
+        native = window;
+      }
+    }
+    QVERIFY(native != nullptr);
+    double before[3];
+    view->camera()->GetPosition(before);
+    QTest::mousePress(native, Qt::LeftButton, Qt::NoModifier, QPoint(160, 120));
+    QTest::mouseMove(native, QPoint(220, 120));
+    QTest::mouseRelease(native, Qt::LeftButton, Qt::NoModifier, QPoint(220, 120));
+    double after[3];
+    view->camera()->GetPosition(after);
+    QVERIFY(std::hypot(after[0] - before[0], after[1] - before[1], after[2] - before[2]) > 0.1);
+    QCOMPARE(view->window()->focusWidget(), view.get());  // keys now go to the view
   }
 
   void rendersOnlyOnDemand() {

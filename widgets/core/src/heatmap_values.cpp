@@ -37,6 +37,19 @@ ScalarRange MinMax(const float* begin, const float* end) {
   return range;
 }
 
+int SummaryIndex(HeatmapQuantity quantity) {
+  switch (quantity) {
+    case HeatmapQuantity::kDisplacement:
+      return 0;
+    case HeatmapQuantity::kLocalSted:
+      return 1;
+    case HeatmapQuantity::kTemporalError:
+      return 2;
+    default:
+      return -1;
+  }
+}
+
 ScalarRange NonEmpty(ScalarRange range) {
   if (range.min < range.max) return range;
   const double pad = std::max(1e-12, std::abs(range.min) * 1e-6);
@@ -93,6 +106,16 @@ std::vector<float> HeatmapValues(const EncodeOutcome& outcome, HeatmapQuantity q
   return std::vector<float>(begin, begin + vertices);
 }
 
+void SummariseMaps(EncodeOutcome& outcome) {
+  for (HeatmapQuantity quantity : {HeatmapQuantity::kDisplacement, HeatmapQuantity::kLocalSted,
+                                   HeatmapQuantity::kTemporalError}) {
+    const std::vector<float>& map = *FrameMajorMap(outcome, quantity);
+    const ScalarRange range = MinMax(map.data(), map.data() + map.size());
+    outcome.map_summaries[SummaryIndex(quantity)] = {true, range.min, range.max,
+                                                     Quantile(map, 0.99)};
+  }
+}
+
 ScalarRange HeatmapRange(const EncodeOutcome& outcome, const HeatmapSettings& settings, int frame) {
   if (settings.quantity == HeatmapQuantity::kClusterId) {
     const int32_t clusters = std::max<int32_t>(1, outcome.stats.clusters);
@@ -100,6 +123,7 @@ ScalarRange HeatmapRange(const EncodeOutcome& outcome, const HeatmapSettings& se
   }
   // The values the policy looks at: every frame, or the frame shown.
   std::vector<float> frame_values;
+  const ErrorMapSummary* summary = nullptr;  // for every frame's values, when computed
   const float* begin = nullptr;
   const float* end = nullptr;
   if (settings.range == RangePolicy::kPerFrame || !IsPerFrame(settings.quantity)) {
@@ -110,15 +134,18 @@ ScalarRange HeatmapRange(const EncodeOutcome& outcome, const HeatmapSettings& se
     const std::vector<float>& map = *FrameMajorMap(outcome, settings.quantity);
     begin = map.data();
     end = begin + map.size();
+    summary = &outcome.map_summaries[SummaryIndex(settings.quantity)];
+    if (!summary->valid) summary = nullptr;
   }
   ScalarRange range;
   if (settings.range == RangePolicy::kFixed) {
     range = {std::min(settings.fixed_min, settings.fixed_max),
              std::max(settings.fixed_min, settings.fixed_max)};
   } else {
-    range = MinMax(begin, end);
+    range = summary ? ScalarRange{summary->min, summary->max} : MinMax(begin, end);
     if (settings.range == RangePolicy::kRobust) {
-      const double upper = Quantile(std::span<const float>(begin, end), 0.99);
+      const double upper =
+          summary ? summary->p99 : Quantile(std::span<const float>(begin, end), 0.99);
       if (upper > range.min) range.max = upper;
     } else if (settings.range == RangePolicy::kSymmetric) {
       const double m = std::max(std::abs(range.min), std::abs(range.max));

@@ -10,6 +10,7 @@
 
 #include "famc/progress.h"
 #include "famc/rate_control.h"
+#include "famc/widgets/core/heatmap_values.h"
 
 namespace famc::widgets {
 
@@ -136,6 +137,7 @@ StatusOr<std::shared_ptr<EncodeOutcome>> RunJob(Encoder& encoder, const Animatio
   outcome->measures = analysis->measures;
   outcome->maps = std::move(analysis->maps);
   outcome->frames = std::move(analysis->frames);
+  SummariseMaps(*outcome);
   return outcome;
 }
 
@@ -164,8 +166,7 @@ int64_t EncodeController::requestEncode(const EncoderOptions& options, double ta
   return requestEncode(options, EncodeTarget::Rate(target_bpfv));
 }
 
-int64_t EncodeController::requestEncode(const EncoderOptions& options,
-                                        const EncodeTarget& target) {
+int64_t EncodeController::requestEncode(const EncoderOptions& options, const EncodeTarget& target) {
   if (!original_) return 0;
   EncoderOptions run = options;
   if (run.threads == 0) run.threads = std::max(1, QThread::idealThreadCount());

@@ -30,21 +30,9 @@ StatusOr<QImage> RenderViewAtScale(VtkViewWidget& view, int scale) {
   if (scale != 1 && scale != 2 && scale != 4) {
     return InvalidArgumentError("screenshot scale must be 1, 2 or 4, not " + std::to_string(scale));
   }
-  if (scale == 1) return view.screenshot();
-  // grabFramebuffer renders at the widget's current size: enlarge it for this one render. The
-  // layout puts it back at the next event-loop pass; restore it at once anyway.
-  const QSize size = view.size();
-  const QSize minimum = view.minimumSize();
-  const QSize maximum = view.maximumSize();
-  view.setMinimumSize(0, 0);
-  view.setMaximumSize(QWIDGETSIZE_MAX, QWIDGETSIZE_MAX);
-  view.resize(size * scale);
-  QImage image = view.screenshot();
-  view.resize(size);
-  view.setMinimumSize(minimum);
-  view.setMaximumSize(maximum);
-  view.requestRender();
-  if (image.size() != size * scale * view.devicePixelRatio()) {
+  QImage image = view.screenshot(scale);
+  const QSize expected = view.size() * scale * view.devicePixelRatio();
+  if (image.size() != expected) {
     return InternalError("the view could not be rendered at " + std::to_string(scale) + "x");
   }
   return image;

@@ -134,9 +134,18 @@ vtkPolyData* AnimationView::displacementLines() const { return displacement_line
 int AnimationView::frameCount() const { return animation_ ? animation_->frame_count : 0; }
 
 Status AnimationView::setAnimation(std::shared_ptr<const Animation> animation) {
+  // A new outcome brings the same mesh with new positions: one pass over the positions then
+  // finds the bounds and any bad value, and the connectivity stays uploaded. The full
+  // Validate() (for its message) runs only when something is new or wrong.
+  const bool same_mesh = animation != nullptr && animation_ != nullptr &&
+                         animation->frame_count > 0 && animation_->frame_count > 0 &&
+                         animation->vertex_count == animation_->vertex_count &&
+                         animation->triangles == animation_->triangles;
   Status status;
+  std::array<double, 6> bounds{};
   if (animation != nullptr) {
-    status = animation->Validate();
+    const bool finite = ScanBounds(*animation, bounds);
+    if (!same_mesh || !finite) status = animation->Validate();
     if (!status.ok()) animation = nullptr;
   }
   const int old_vertices = animation_ ? animation_->vertex_count : -1;
@@ -145,9 +154,12 @@ Status AnimationView::setAnimation(std::shared_ptr<const Animation> animation) {
     clearPointScalars();
     (void)setOverlayAnimation(nullptr);
   }
-  UploadConnectivity();
-  ComputeBounds();
-  diagonal_ = animation_ ? BoundingBoxDiagonal(*animation_) : 0.0;
+  if (animation_ == nullptr || !same_mesh) UploadConnectivity();
+  bounds_ = animation_ ? bounds : std::array<double, 6>{};
+  double squared = 0;
+  for (int a = 0; a < 3; ++a)
+    squared += (bounds_[2 * a + 1] - bounds_[2 * a]) * (bounds_[2 * a + 1] - bounds_[2 * a]);
+  diagonal_ = std::sqrt(squared);
   frame_ = -1;
   setFrame(0);
   return status;
@@ -179,23 +191,34 @@ void AnimationView::UploadConnectivity() {
   actor_->SetVisibility(!empty && !animation_->triangles.empty());
 }
 
-void AnimationView::ComputeBounds() {
-  bounds_.fill(0.0);
-  if (animation_ == nullptr || animation_->positions.empty()) return;
+bool AnimationView::ScanBounds(const Animation& animation, std::array<double, 6>& bounds) {
+  bounds.fill(0.0);
+  const std::vector<float>& p = animation.positions;
+  const size_t expected = static_cast<size_t>(std::max(0, animation.frame_count)) *
+                          static_cast<size_t>(std::max(0, animation.vertex_count)) * 3;
+  if (p.size() != expected ||
+      (!animation.frame_names.empty() &&
+       animation.frame_names.size() != static_cast<size_t>(animation.frame_count))) {
+    return false;
+  }
+  if (p.empty()) return true;
   std::array<float, 3> low, high;
-  low.fill(std::numeric_limits<float>::max());
-  high.fill(std::numeric_limits<float>::lowest());
-  const std::vector<float>& p = animation_->positions;
+  low.fill(std::numeric_limits<float>::infinity());
+  high.fill(-std::numeric_limits<float>::infinity());
+  bool finite = true;
   for (size_t i = 0; i < p.size(); i += 3) {
     for (int a = 0; a < 3; ++a) {
-      low[a] = std::min(low[a], p[i + a]);
-      high[a] = std::max(high[a], p[i + a]);
+      const float v = p[i + a];
+      finite &= std::isfinite(v);
+      low[a] = std::min(low[a], v);
+      high[a] = std::max(high[a], v);
     }
   }
   for (int a = 0; a < 3; ++a) {
-    bounds_[2 * a] = low[a];
-    bounds_[2 * a + 1] = high[a];
+    bounds[2 * a] = low[a];
+    bounds[2 * a + 1] = high[a];
   }
+  return finite;
 }
 
 void AnimationView::setFrame(int frame) {

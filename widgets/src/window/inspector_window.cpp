@@ -189,7 +189,7 @@ QDockWidget* InspectorWindow::AddDock(const QString& title, const char* name, QW
 QImage InspectorWindow::screenshot() {
   QImage image = grab().toImage().convertToFormat(QImage::Format_RGBA8888);
   QPainter painter(&image);
-  // QWidget::grab may not include QOpenGLWidget content; paint the views' framebuffers over it.
+  // QWidget::grab does not include the views' native windows; paint their renders over it.
   for (AnimationView* view : {originalView(), decodedView()}) {
     const QPoint origin = view->mapTo(this, QPoint(0, 0));
     painter.drawImage(QRect(origin, view->size()), view->screenshot());

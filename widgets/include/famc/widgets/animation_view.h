@@ -4,9 +4,9 @@
 // positions into the existing points array and marks it Modified() (no new actor, mapper or
 // pipeline). Optional per-vertex scalars (e.g. error or cluster id) colour the surface through
 // lookupTable() (the colour bar is drawn outside the view, famc/widgets/colour_legend.h); without
-// them the surface is a plain neutral grey (kPlainSurfaceColour). Vertex normals are recomputed per frame in one pass over the
-// triangles into the existing normals array (unit face normals summed at each vertex, then
-// normalised), so the mapper reads the surface polydata directly.
+// them the surface is a plain neutral grey (kPlainSurfaceColour). Vertex normals are recomputed per
+// frame in one pass over the triangles into the existing normals array (unit face normals summed at
+// each vertex, then normalised), so the mapper reads the surface polydata directly.
 //
 // Difference overlay: setOverlayAnimation() draws another animation with the same vertex count
 // (e.g. the original over the decoded surface) at the same frame as unique mesh edges in
@@ -112,7 +112,9 @@ class AnimationView : public VtkViewWidget {
 
  private:
   void UploadConnectivity();
-  void ComputeBounds();
+  // Bounds of every frame's positions into `bounds`; false when a position is not finite or the
+  // position or frame-name count does not fit the counts (Validate() then says what is wrong).
+  static bool ScanBounds(const Animation& animation, std::array<double, 6>& bounds);
   void UpdateNormals();
   void UpdateOverlayPoints();
   void UpdateDisplacementLines();
@@ -122,7 +124,7 @@ class AnimationView : public VtkViewWidget {
   int frame_ = 0;
   bool has_scalars_ = false;
   std::array<double, 6> bounds_{};
-  double diagonal_ = 0;  // BoundingBoxDiagonal(*animation_)
+  double diagonal_ = 0;  // of bounds_, = BoundingBoxDiagonal(*animation_)
   vtkNew<vtkPolyData> surface_;
   vtkNew<vtkFloatArray> normals_;  // point normals of surface_, recomputed per frame
   vtkNew<vtkPolyDataMapper> mapper_;

@@ -71,6 +71,9 @@ bool RangeFollowsFrame(const HeatmapSettings& settings);
 // The values of frame `frame` (clamped), one per vertex; empty for kNone or when the outcome
 // lacks the data.
 std::vector<float> HeatmapValues(const EncodeOutcome& outcome, HeatmapQuantity quantity, int frame);
+// Fills outcome.map_summaries from outcome.maps (a few linear passes per map). The encode
+// controller calls it on its worker; HeatmapRange gives the same ranges with or without it.
+void SummariseMaps(EncodeOutcome& outcome);
 // The range to map over. Cluster ids always use [-0.5, clusters - 0.5] (one colour per id). An
 // empty range (min == max) is widened so that min < max always holds. With log_scale the min is
 // made positive: the smallest positive value in range, at least max / 10^4.
