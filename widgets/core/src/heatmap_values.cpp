@@ -3,6 +3,7 @@
 #include <QObject>
 #include <algorithm>
 #include <cmath>
+#include <future>
 #include <limits>
 
 #include "famc/metrics.h"
@@ -106,14 +107,71 @@ std::vector<float> HeatmapValues(const EncodeOutcome& outcome, HeatmapQuantity q
   return std::vector<float>(begin, begin + vertices);
 }
 
-void SummariseMaps(EncodeOutcome& outcome) {
-  for (HeatmapQuantity quantity : {HeatmapQuantity::kDisplacement, HeatmapQuantity::kLocalSted,
-                                   HeatmapQuantity::kTemporalError}) {
-    const std::vector<float>& map = *FrameMajorMap(outcome, quantity);
-    const ScalarRange range = MinMax(map.data(), map.data() + map.size());
-    outcome.map_summaries[SummaryIndex(quantity)] = {true, range.min, range.max,
-                                                     Quantile(map, 0.99)};
+namespace {
+
+// The finite values' min and max, and the q-quantile (Quantile below), in three passes.
+struct QuantileAndRange {
+  size_t finite = 0;
+  double lo = 0, hi = 0, quantile = 0;
+};
+
+QuantileAndRange FindQuantile(std::span<const float> values, double q) {
+  // Exact selection without sorting a copy of every value: a histogram pass finds the bin that
+  // holds the value of the wanted rank, and nth_element runs on that bin's values only.
+  QuantileAndRange out;
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (float v : values) {
+    if (!std::isfinite(v)) continue;
+    ++out.finite;
+    lo = std::min(lo, static_cast<double>(v));
+    hi = std::max(hi, static_cast<double>(v));
   }
+  if (out.finite == 0) return out;
+  out.lo = lo;
+  out.hi = hi;
+  out.quantile = lo;
+  if (lo == hi) return out;
+  size_t rank =
+      static_cast<size_t>(std::clamp(q, 0.0, 1.0) * static_cast<double>(out.finite - 1) + 0.5);
+  constexpr int kBins = 4096;
+  const double scale = kBins / (hi - lo);
+  // Monotone in v, so each bin holds a contiguous run of the sorted values.
+  auto bin = [&](float v) {
+    return std::min(kBins - 1, static_cast<int>((static_cast<double>(v) - lo) * scale));
+  };
+  std::vector<size_t> counts(kBins, 0);
+  for (float v : values) {
+    if (std::isfinite(v)) ++counts[bin(v)];
+  }
+  int chosen = 0;
+  while (rank >= counts[chosen]) rank -= counts[chosen++];
+  std::vector<float> candidates;
+  candidates.reserve(counts[chosen]);
+  for (float v : values) {
+    if (std::isfinite(v) && bin(v) == chosen) candidates.push_back(v);
+  }
+  std::nth_element(candidates.begin(), candidates.begin() + static_cast<ptrdiff_t>(rank),
+                   candidates.end());
+  out.quantile = candidates[rank];
+  return out;
+}
+
+}  // namespace
+
+void SummariseMaps(EncodeOutcome& outcome) {
+  // The three maps side by side (a new outcome waits for this on the worker).
+  auto summarise = [&outcome](HeatmapQuantity quantity) {
+    const QuantileAndRange found = FindQuantile(*FrameMajorMap(outcome, quantity), 0.99);
+    // MinMax's range: {0, 1} without a finite value.
+    const ScalarRange range =
+        found.finite > 0 ? ScalarRange{found.lo, found.hi} : ScalarRange{0, 1};
+    outcome.map_summaries[SummaryIndex(quantity)] = {true, range.min, range.max, found.quantile};
+  };
+  auto sted = std::async(std::launch::async, summarise, HeatmapQuantity::kLocalSted);
+  auto temporal = std::async(std::launch::async, summarise, HeatmapQuantity::kTemporalError);
+  summarise(HeatmapQuantity::kDisplacement);
+  sted.get();
+  temporal.get();
 }
 
 ScalarRange HeatmapRange(const EncodeOutcome& outcome, const HeatmapSettings& settings, int frame) {
@@ -209,40 +267,7 @@ int64_t CountOutOfRange(std::span<const float> values, const ScalarRange& range)
 }
 
 double Quantile(std::span<const float> values, double q) {
-  // Exact selection without sorting a copy of every value: a histogram pass finds the bin that
-  // holds the value of the wanted rank, and nth_element runs on that bin's values only.
-  size_t finite = 0;
-  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  for (float v : values) {
-    if (!std::isfinite(v)) continue;
-    ++finite;
-    lo = std::min(lo, static_cast<double>(v));
-    hi = std::max(hi, static_cast<double>(v));
-  }
-  if (finite == 0) return 0.0;
-  if (lo == hi) return lo;
-  size_t rank =
-      static_cast<size_t>(std::clamp(q, 0.0, 1.0) * static_cast<double>(finite - 1) + 0.5);
-  constexpr int kBins = 4096;
-  const double scale = kBins / (hi - lo);
-  // Monotone in v, so each bin holds a contiguous run of the sorted values.
-  auto bin = [&](float v) {
-    return std::min(kBins - 1, static_cast<int>((static_cast<double>(v) - lo) * scale));
-  };
-  std::vector<size_t> counts(kBins, 0);
-  for (float v : values) {
-    if (std::isfinite(v)) ++counts[bin(v)];
-  }
-  int chosen = 0;
-  while (rank >= counts[chosen]) rank -= counts[chosen++];
-  std::vector<float> candidates;
-  candidates.reserve(counts[chosen]);
-  for (float v : values) {
-    if (std::isfinite(v) && bin(v) == chosen) candidates.push_back(v);
-  }
-  std::nth_element(candidates.begin(), candidates.begin() + static_cast<ptrdiff_t>(rank),
-                   candidates.end());
-  return candidates[rank];
+  return FindQuantile(values, q).quantile;
 }
 
 QString HeatmapTitle(HeatmapQuantity quantity) {
