@@ -5,6 +5,8 @@
 #include <QScatterSeries>
 #include <QSignalSpy>
 #include <QTest>
+#include <QValueAxis>
+#include <cmath>
 
 #include "famc/widgets/core/inspection_session.h"
 #include "famc/widgets/rd_chart.h"
@@ -75,6 +77,28 @@ class RdChartTest : public QObject {
     chart.setMeasure(famc::widgets::RdMeasure::kKg);
     QCOMPARE(chart.currentFrontSeries()->points(), kg_front);
     QCOMPARE(chart.currentPointSeries()->points().first(), QPointF(1.0, 0.5));
+  }
+
+  void axesEndOnRoundTicksAboveThePoints() {
+    RdChart chart;
+    chart.setCurrentPoint(0.7153, 0.161, 0.015);
+    const QList<QAbstractAxis*> axes = chart.currentPointSeries()->attachedAxes();
+    QCOMPARE(axes.size(), 2);
+    for (QAbstractAxis* abstract : axes) {
+      auto* axis = qobject_cast<QValueAxis*>(abstract);
+      QVERIFY(axis != nullptr);
+      const double value = axis->orientation() == Qt::Horizontal ? 0.7153 : 0.161;
+      QVERIFY2(axis->max() >= value, qPrintable(QString::number(axis->max())));
+      QCOMPARE(axis->min(), 0.0);
+      QVERIFY(axis->tickCount() >= 2);
+      // The step between ticks is 1, 2 or 5 times a power of ten (up to rounding).
+      const double step = (axis->max() - axis->min()) / (axis->tickCount() - 1);
+      const double mantissa = step / std::pow(10.0, std::floor(std::log10(step)));
+      const bool round = std::abs(mantissa - 1) < 1e-9 || std::abs(mantissa - 2) < 1e-9 ||
+                         std::abs(mantissa - 2.5) < 1e-9 || std::abs(mantissa - 5) < 1e-9 ||
+                         std::abs(mantissa - 10) < 1e-9;
+      QVERIFY2(round, qPrintable(QString("tick step %1").arg(step)));
+    }
   }
 
   void unknownStedHidesTheCurrentPointOnTheStedAxis() {

@@ -12,6 +12,7 @@
 #include <QValueAxis>
 #include <QtConcurrent/QtConcurrentRun>
 #include <algorithm>
+#include <cmath>
 #include <exception>
 
 #include <sys/resource.h>
@@ -33,6 +34,26 @@ struct RdChart::Fronts {
 };
 
 namespace {
+
+// An axis from 0 with 4 to 10 intervals of 1, 2 or 5 times a power of ten, ending at or above
+// `max_value` (> 0): ticks a reader can interpolate between.
+struct RoundAxis {
+  double max;
+  int ticks;
+};
+RoundAxis RoundAxisTo(double max_value) {
+  const double rough = max_value / 5;
+  const double power = std::pow(10.0, std::floor(std::log10(rough)));
+  double step = 10 * power;
+  for (double m : {1.0, 2.0, 5.0}) {
+    if (m * power >= rough) {
+      step = m * power;
+      break;
+    }
+  }
+  const int intervals = std::max(1, static_cast<int>(std::ceil(max_value / step - 1e-9)));
+  return {intervals * step, intervals + 1};
+}
 
 // A small grid around `base`: half, the same and twice its cluster count (or two of the default
 // counts when it has none), qr - 4 .. qr + 2 in steps of 2 with qt - qr kept, the current qw; one
@@ -304,8 +325,12 @@ void RdChart::FitAxes() {
       max_kg = std::max(max_kg, p.y());
     }
   }
-  rate_axis_->setRange(0, max_rate * 1.05);
-  kg_axis_->setRange(0, max_kg * 1.05);
+  for (auto [axis, max_value] : {std::pair{rate_axis_, max_rate}, std::pair{kg_axis_, max_kg}}) {
+    const RoundAxis round = RoundAxisTo(max_value * 1.02);  // the last point inside the frame
+    axis->setRange(0, round.max);
+    axis->setTickCount(round.ticks);
+    axis->setLabelFormat("%g");
+  }
 }
 
 void RdChart::setSession(const InspectionSession* session) {
@@ -317,8 +342,8 @@ void RdChart::setSession(const InspectionSession* session) {
     if (!swept_this_original_ && original_ == session->original()) {
       swept_this_original_ = true;
       EncoderOptions around = outcome->options;
-      around.target_clusters = around.target_clusters > 0 ? around.target_clusters
-                                                          : outcome->stats.clusters;
+      around.target_clusters =
+          around.target_clusters > 0 ? around.target_clusters : outcome->stats.clusters;
       compute(around);
     }
   };
