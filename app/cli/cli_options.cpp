@@ -125,6 +125,9 @@ Status PinSweptOptions(const std::vector<std::string>& keys, RdSweepOptions& swe
       sweep.qw_min = sweep.qw_max = sweep.base.qw;
     }
     if (key == "qr") sweep.qr_values = {sweep.base.qr};
+    // Quarter bits given: each swept qr also at qr + qr_quarters / 4.
+    if (key == "qr_quarters" && sweep.base.qr_quarters > 0)
+      sweep.qr_quarters = {sweep.base.qr_quarters};
     if (key == "target_clusters") sweep.cluster_counts = {sweep.base.target_clusters};
   }
   return Status::Ok();

@@ -129,6 +129,7 @@ nlohmann::json StreamOptionsJson(const StreamInfo& i) {
   o.ld_layers = i.ld_layers;
   o.ld_weights = i.ld_weights;
   o.neighbour_contexts = i.neighbour_contexts;
+  o.qr_quarters = i.qr_quarters;
   o.transform_ld = i.transform_ld;
   o.barycentre_removal = i.barycentre_removal;
   nlohmann::json out = nlohmann::json::object();

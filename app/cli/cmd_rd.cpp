@@ -57,8 +57,9 @@ int RunRd(RdArgs& a) {
   std::printf("%-9s %-11s %-9s %-11s %-4s %-4s %-4s %-8s\n", "bpfv", "bpfv_nokey", "KG", "STED",
               "qt", "qw", "qr", "clusters");
   for (const RdPoint& p : pts)
-    std::printf("%-9.4f %-11.4f %-9.4f %-11.6f %-4d %-4d %-4d %-8d\n", p.bpfv, p.bpfv_no_key, p.kg,
-                p.sted, p.options.qt, p.options.qw, p.options.qr, p.clusters);
+    std::printf("%-9.4f %-11.4f %-9.4f %-11.6f %-4d %-4d %-4g %-8d\n", p.bpfv, p.bpfv_no_key, p.kg,
+                p.sted, p.options.qt, p.options.qw, p.options.qr + p.options.qr_quarters / 4.0,
+                p.clusters);
   return 0;
 }
 

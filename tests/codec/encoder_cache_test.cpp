@@ -41,6 +41,7 @@ constexpr OptionRow kOptionRows[] = {
     {"qt", [](EncoderOptions& o) { o.qt = 9; }, FirstStage::kTransforms},
     {"qw", [](EncoderOptions& o) { o.qw = 5; }, FirstStage::kWeights},
     {"qr", [](EncoderOptions& o) { o.qr = 5; }, FirstStage::kResiduals},
+    {"qr_quarters", [](EncoderOptions& o) { o.qr_quarters = 2; }, FirstStage::kResiduals},
     {"key_position_bits", [](EncoderOptions& o) { o.key_position_bits = 10; },
      FirstStage::kKeyFrame},
     {"vertex_order", [](EncoderOptions& o) { o.vertex_order = VertexOrder::kCodec; },

@@ -132,6 +132,10 @@ void LdOnly(EncoderOptions& o) {
 }
 void LiftLd(EncoderOptions& o) { o.residual_mode = ResidualMode::kLiftLd; }
 void CodecOrder(EncoderOptions& o) { o.vertex_order = VertexOrder::kCodec; }
+void QuarterBits(EncoderOptions& o) {
+  o.qr = 12;  // residuals that the step changes (at qr 7 the sheet has none)
+  o.qr_quarters = 2;
+}
 
 INSTANTIATE_TEST_SUITE_P(V1, GoldenStream,
                          ::testing::Values(GoldenCase{"sheet_improved", 1, true, false},
@@ -146,7 +150,9 @@ INSTANTIATE_TEST_SUITE_P(V2, GoldenStream,
                          ::testing::Values(GoldenCase{"sheet_improved_all_tools", 2, true, false,
                                                       AllTools},
                                            GoldenCase{"sheet_original_ld", 2, false, false, LdOnly},
-                                           GoldenCase{"sample6_lift_ld", 2, true, true, LiftLd}),
+                                           GoldenCase{"sample6_lift_ld", 2, true, true, LiftLd},
+                                           GoldenCase{"sheet_qr_quarters", 2, true, false,
+                                                      QuarterBits}),
                          [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace

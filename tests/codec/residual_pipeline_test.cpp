@@ -7,6 +7,8 @@
 #include <cstring>
 #include <numeric>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "famc/decoder.h"
 #include "famc/encoder.h"
@@ -59,6 +61,32 @@ TEST(ResidualPipeline, EveryResidualModeRoundTripsBitForBitInBothModes) {
       ASSERT_TRUE(kg.ok());
       EXPECT_LT(*kg, 2.0) << ResidualModeName(mode);
     }
+}
+
+TEST(ResidualPipeline, QuarterBitsGiveRatesAndErrorsBetweenTwoWholeQr) {
+  const Animation a = testing::WavySheet(10, 20, true);
+  std::vector<uint64_t> bytes;
+  std::vector<double> kgs;
+  for (auto [qr, quarters] : {std::pair{12, 0}, {12, 2}, {13, 0}}) {
+    EncoderOptions o = Options(ResidualMode::kLift, true);  // one coder (format 2) for all
+    o.qr = qr;
+    o.qr_quarters = quarters;
+    auto enc = EncodeAnimation(a, o);
+    ASSERT_TRUE(enc.ok()) << enc.status().ToString();
+    auto dec = Decode(enc->bytes);
+    ASSERT_TRUE(dec.ok()) << dec.status().ToString();
+    ExpectBitExact(*enc, *dec);
+    EXPECT_EQ(dec->info.qr_quarters, quarters);
+    EXPECT_EQ(dec->info.version, 2);
+    auto kg = KarniGotsmanError(a, dec->animation);
+    ASSERT_TRUE(kg.ok());
+    bytes.push_back(enc->bytes.size());
+    kgs.push_back(*kg);
+  }
+  EXPECT_LT(bytes[0], bytes[1]);
+  EXPECT_LT(bytes[1], bytes[2]);
+  EXPECT_GT(kgs[0], kgs[1]);
+  EXPECT_GT(kgs[1], kgs[2]);
 }
 
 TEST(ResidualPipeline, TrajectoryCodedTransformsRoundTripWithAndWithoutCrossProduct) {

@@ -4,7 +4,9 @@
 // EncoderOptions::Validate share the table's ranges).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
+#include <vector>
 
 #include "bitstream/stream_format.h"
 #include "famc/decoder.h"
@@ -51,6 +53,36 @@ TEST(StreamHeader, RoundTripsTheCodingParameters) {
   EXPECT_TRUE(parsed->barycentre_removal);
   EXPECT_FALSE(parsed->transform_ld);
   EXPECT_FALSE(parsed->neighbour_contexts);
+}
+
+TEST(StreamHeader, QuarterBitsRoundTripAndRefineTheResidualStep) {
+  StreamHeader h = ValidHeader();
+  const double whole = h.residual_step();
+  for (uint8_t quarters : {1, 2, 3}) {
+    h.qr_quarters = quarters;
+    const StatusOr<StreamHeader> parsed = RoundTrip(h);
+    ASSERT_TRUE(parsed.ok()) << parsed.status().ToString();
+    EXPECT_EQ(parsed->qr_quarters, quarters);
+    EXPECT_TRUE(parsed->barycentre_removal);  // the other flags keep their bits
+    EXPECT_FALSE(parsed->neighbour_contexts);
+    EXPECT_DOUBLE_EQ(parsed->residual_step(), whole / std::exp2(quarters / 4.0));
+  }
+}
+
+TEST(StreamHeader, RejectsQuarterBitsWithoutResidualsAndUnknownFlags) {
+  StreamHeader h = ValidHeader();
+  h.qr = 0;
+  h.qr_quarters = 2;
+  const StatusOr<StreamHeader> no_residuals = RoundTrip(h);
+  ASSERT_FALSE(no_residuals.ok());
+  EXPECT_EQ(no_residuals.status().code(), StatusCode::kCorruptData);
+  EXPECT_NE(no_residuals.status().message().find("quarter"), std::string::npos);
+  // A flag bit above the quarter bits is refused, naming the flags.
+  std::vector<uint8_t> bytes = SerializeHeader(ValidHeader(), 2);
+  bytes.back() |= 32;
+  const StatusOr<StreamHeader> unknown = ParseHeader(bytes, 2, {});
+  ASSERT_FALSE(unknown.ok());
+  EXPECT_NE(unknown.status().message().find("flags"), std::string::npos);
 }
 
 TEST(StreamHeader, Version1DropsTheVersion2Fields) {

@@ -93,6 +93,7 @@ struct StreamInfo {
   bool barycentre_removal = false;  // version 2: per-frame barycentres removed before skinning
   bool transform_ld = false;        // version 2: control points coded as trajectories
   bool neighbour_contexts = true;   // version 2: residual contexts from decoded neighbours
+  int qr_quarters = 0;              // version 2: quarter bits of the residual step
   ChunkBytes chunk_bytes;
   uint64_t total_bytes = 0;
   // From the key-frame chunk (the decoded animation is in the codec's vertex order when

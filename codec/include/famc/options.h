@@ -4,7 +4,7 @@
 // counts set steps relative to the key frame's bounding-box diagonal d:
 //   control points  step_T = d / 2^qt
 //   weights         step_W = 1 / 2^qw         (weights are dimensionless)
-//   residuals       step_R = d / 2^qr          (qr == 0: no residuals at all)
+//   residuals       step_R = d / 2^(qr + qr_quarters / 4)   (qr == 0: no residuals at all)
 // Plain value types; copying is cheap; no thread-safety concerns.
 #pragma once
 
@@ -128,6 +128,9 @@ struct EncoderOptions {
   int qt = 12;
   int qw = 8;
   int qr = 8;
+  // Quarter bits added to qr (0..3; a format-2 stream when not 0): residual steps between those
+  // of qr and qr + 1, for rates between theirs.
+  int qr_quarters = 0;
   int key_position_bits = 14;
   // kCodec applies where edgebreaker applies and splits no vertex (else the order is kept).
   VertexOrder vertex_order = VertexOrder::kKeep;

@@ -30,6 +30,9 @@ struct RdSweepOptions {
   EncoderOptions base;                  // improvements, modes, seed, threads, key bits
   std::vector<int32_t> cluster_counts;  // empty: a default set derived from the vertex count
   std::vector<int> qr_values;           // empty: 5..13 (0 is always tried too)
+  // Quarter bits (1..3) also tried with every qr > 0 swept: qr + q / 4 (EncoderOptions::
+  // qr_quarters), residual steps between the integer ones. Empty: integer qr only.
+  std::vector<int> qr_quarters;
   RdSearch search = RdSearch::kJoint;
   // kGrid only:
   std::vector<int> qt_offsets;  // qt = qr + offset (for qr = 0: qt = 8 + offset); empty: {2, 4}

@@ -12,7 +12,9 @@ namespace famc {
 
 double StreamHeader::transform_step() const { return bbox_diagonal / std::ldexp(1.0, qt); }
 double StreamHeader::weight_step() const { return 1.0 / std::ldexp(1.0, qw); }
-double StreamHeader::residual_step() const { return bbox_diagonal / std::ldexp(1.0, qr); }
+double StreamHeader::residual_step() const {
+  return bbox_diagonal / std::exp2(qr + qr_quarters / 4.0);
+}
 
 namespace {
 uint8_t ImprovementBits(const Improvements& i) {
@@ -53,7 +55,7 @@ std::vector<uint8_t> SerializeHeader(const StreamHeader& h, uint16_t version) {
     w.PutU8(static_cast<uint8_t>(h.ld_layers));
     w.PutU8(static_cast<uint8_t>(h.ld_weights));
     w.PutU8(static_cast<uint8_t>((h.barycentre_removal ? 1 : 0) | (h.transform_ld ? 2 : 0) |
-                                 (h.neighbour_contexts ? 0 : 4)));
+                                 (h.neighbour_contexts ? 0 : 4) | (h.qr_quarters & 3) << 3));
   }
   return w.Take();
 }
@@ -143,12 +145,15 @@ StatusOr<StreamHeader> ParseHeader(std::span<const uint8_t> bytes, uint16_t vers
       return CorruptDataError("header: " + s.message());
     if (weights > 1)
       return UnsupportedError("header: unknown LD weights " + std::to_string(weights));
-    if (flags > 7) return UnsupportedError("header: unknown flags " + std::to_string(flags));
+    if (flags > 31) return UnsupportedError("header: unknown flags " + std::to_string(flags));
     h.ld_layers = layers;
     h.ld_weights = static_cast<LdWeights>(weights);
     h.barycentre_removal = flags & 1;
     h.transform_ld = flags & 2;
     h.neighbour_contexts = !(flags & 4);
+    h.qr_quarters = static_cast<uint8_t>(flags >> 3 & 3);
+    if (h.qr_quarters != 0 && h.qr == 0)
+      return CorruptDataError("header: residual quarter bits without residuals (qr = 0)");
   }
   if (!r.at_end())
     return CorruptDataError("header: " + std::to_string(r.remaining()) + " unexpected bytes");
@@ -181,6 +186,7 @@ StreamInfo MakeStreamInfo(const StreamHeader& h, const ContainerView& container,
   info.barycentre_removal = h.barycentre_removal;
   info.transform_ld = h.transform_ld;
   info.neighbour_contexts = h.neighbour_contexts;
+  info.qr_quarters = h.qr_quarters;
   info.total_bytes = total_bytes;
   ChunkBytes& b = info.chunk_bytes;
   uint64_t payload = 0;

@@ -1,6 +1,8 @@
 // The .famc stream header and chunk tags (docs/DESIGN.md 4.7), format versions 1 and 2.
 //
-// Version 2 adds to the header the LD layer count, the LD weights and the barycentre flag, allows
+// Version 2 adds to the header the LD layer count, the LD weights and a flag byte (barycentre
+// removal, trajectory coding, neighbour contexts off, and in bits 3-4 the residual step's quarter
+// bits: streams with them set are refused by the decoders written before them), allows
 // every ResidualMode, and codes RESI payloads per block of frames (residuals/residual_segment.h)
 // with CENT, the per-frame barycentres, when the flag is set.
 //
@@ -50,6 +52,7 @@ struct StreamHeader {
   bool barycentre_removal = false;
   bool transform_ld = false;  // TRNS payloads are trajectory_coder.h segments
   bool neighbour_contexts = true;
+  uint8_t qr_quarters = 0;  // 0..3, only with qr > 0 (flag bits 3-4)
 
   int32_t segment_count() const {
     const int32_t coded = frame_count - 1;

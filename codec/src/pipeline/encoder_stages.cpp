@@ -241,12 +241,14 @@ std::span<const double> PredictionOf(const TransformsStage& transforms, const We
 uint16_t StreamFormatFor(const EncoderOptions& o) {
   const bool format1_mode =
       o.residual_mode == ResidualMode::kDct || o.residual_mode == ResidualMode::kTemporal;
-  return format1_mode && !o.transform_ld && !o.barycentre_removal ? 1 : 2;
+  const bool quarters = o.qr > 0 && o.qr_quarters != 0;
+  return format1_mode && !o.transform_ld && !o.barycentre_removal && !quarters ? 1 : 2;
 }
 
 ResidualsKey MakeResidualsKey(const EncoderOptions& o) {
   ResidualsKey key{o.qr,        o.residual_mode, o.dct_block,
                    o.ld_layers, o.ld_weights,    o.neighbour_contexts};
+  key.qr_quarters = o.qr > 0 ? o.qr_quarters : 0;
   key.format_version = StreamFormatFor(o);
   if (key.format_version == 1) {  // the format-2 fields do not change a format-1 stream
     const ResidualsKey format1{};
@@ -310,7 +312,7 @@ StatusOr<ResidualsStage> RunResidualsStage(const Animation& anim, const KeyFrame
   const std::vector<float>& key_positions = key_frame.encoding.decoded_positions;
   std::copy(key_positions.begin(), key_positions.end(), out.reconstruction.begin());
   ResidualSegmentParams rp;
-  rp.step = key_frame.bbox_diagonal / std::ldexp(1.0, key.qr);
+  rp.step = key_frame.bbox_diagonal / std::exp2(key.qr + key.qr_quarters / 4.0);
   rp.block_frames = key.dct_block;
   rp.mode = key.mode;
   rp.neighbour_contexts = key.neighbour_contexts;
@@ -369,6 +371,7 @@ StreamHeader HeaderOf(const Animation& anim, const EncoderKeys& keys, const Stag
   h.qt = static_cast<uint8_t>(keys.transforms.qt);
   h.qw = static_cast<uint8_t>(keys.weights.qw);
   h.qr = static_cast<uint8_t>(keys.residuals.qr);
+  h.qr_quarters = static_cast<uint8_t>(keys.residuals.qr_quarters);
   h.key_position_bits = static_cast<uint8_t>(keys.key_frame.position_bits);
   h.residual_mode = keys.residuals.mode;
   h.dct_block = keys.residuals.dct_block;

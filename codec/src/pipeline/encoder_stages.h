@@ -149,6 +149,7 @@ struct ResidualsKey {
   int32_t ld_layers = 1;
   LdWeights ld_weights = LdWeights::kUniform;
   bool neighbour_contexts = true;
+  int qr_quarters = 0;  // 0 when qr == 0
   // The stream's format version (StreamFormatFor): 1 codes each segment with the format-1 coder
   // (residual_coder.h, EncodeResiduals), 2 with the block coder of residual_segment.h.
   uint16_t format_version = 1;

@@ -65,18 +65,33 @@ double RdLagrangianCost(const RdPoint& p, double energy, double step) {
 
 namespace {
 
-std::vector<int> QrValues(const RdSweepOptions& o) {
+// A residual level: qr and its quarter bits, in increasing step fineness.
+struct Level {
+  int qr = 0, quarters = 0;
+  double bits() const { return qr + quarters / 4.0; }
+  auto operator<=>(const Level&) const = default;
+};
+
+std::vector<Level> QrLevels(const RdSweepOptions& o) {
   std::vector<int> qrs = o.qr_values;
   if (qrs.empty())
     for (int q = 5; q <= 13; ++q) qrs.push_back(q);
   if (std::find(qrs.begin(), qrs.end(), 0) == qrs.end()) qrs.insert(qrs.begin(), 0);
-  return qrs;
+  std::vector<Level> levels;
+  for (int qr : qrs) {
+    levels.push_back({qr, 0});
+    if (qr == 0) continue;
+    for (int q : o.qr_quarters)
+      if (q >= 1 && q <= 3) levels.push_back({qr, q});
+  }
+  return levels;
 }
 
 // One point of the sweep, evaluated through the shared Encoder.
 struct Setting {
   int32_t k;
-  int qt, qw, qr;
+  int qt, qw;
+  Level level;
   auto operator<=>(const Setting&) const = default;
 };
 
@@ -97,7 +112,8 @@ class Sweeper {
     eo.target_clusters = s.k;
     eo.qt = s.qt;
     eo.qw = s.qw;
-    eo.qr = s.qr;
+    eo.qr = s.level.qr;
+    eo.qr_quarters = s.level.quarters;
     FAMC_ASSIGN_OR_RETURN(RdPoint p, EvaluateRdPoint(encoder_, eo, o_.measure_sted));
     index_.emplace(s, result_.points.size());
     result_.points.push_back(p);
@@ -119,7 +135,7 @@ class Sweeper {
 };
 
 Status RunGrid(Sweeper& sweeper, const RdSweepOptions& o, const std::vector<int32_t>& counts) {
-  const std::vector<int> qrs = QrValues(o);
+  const std::vector<Level> levels = QrLevels(o);
   const std::vector<int> offsets = o.qt_offsets.empty() ? std::vector<int>{2, 4} : o.qt_offsets;
   const std::vector<int> qws = o.qw_values.empty() ? std::vector<int>{5, 7} : o.qw_values;
   // Cache-friendly order: for each cluster count and qt, qw, every qr.
@@ -127,13 +143,13 @@ Status RunGrid(Sweeper& sweeper, const RdSweepOptions& o, const std::vector<int3
     for (int off : offsets) {
       auto qt_of = [&](int qr) { return ClampToOptionRange("qt", qr == 0 ? 8 + off : qr + off); };
       std::vector<int> qts;
-      for (int qr : qrs) qts.push_back(qt_of(qr));
+      for (const Level& l : levels) qts.push_back(qt_of(l.qr));
       std::sort(qts.begin(), qts.end());
       qts.erase(std::unique(qts.begin(), qts.end()), qts.end());
       for (int qt : qts)
         for (int qw : qws)
-          for (int qr : qrs)
-            if (qt_of(qr) == qt) FAMC_RETURN_IF_ERROR(sweeper.Evaluate({k, qt, qw, qr}).status());
+          for (const Level& l : levels)
+            if (qt_of(l.qr) == qt) FAMC_RETURN_IF_ERROR(sweeper.Evaluate({k, qt, qw, l}).status());
     }
   return Status::Ok();
 }
@@ -143,27 +159,28 @@ Status RunGrid(Sweeper& sweeper, const RdSweepOptions& o, const std::vector<int3
 // the lowest qr at its qw.
 Status RunJoint(Sweeper& sweeper, const RdSweepOptions& o, const std::vector<int32_t>& counts,
                 double diagonal, double energy) {
-  std::vector<int> qrs = QrValues(o);
-  std::sort(qrs.begin(), qrs.end());
+  std::vector<Level> levels = QrLevels(o);
+  std::sort(levels.begin(), levels.end());
   const int qt_lo = ClampToOptionRange("qt", o.qt_min);
   const int qt_hi = std::max(qt_lo, ClampToOptionRange("qt", o.qt_max));
   const int qw_lo = ClampToOptionRange("qw", o.qw_min);
   const int qw_hi = std::max(qw_lo, ClampToOptionRange("qw", o.qw_max));
   for (int32_t k : counts) {
     int qt_offset = 2, qw = std::clamp(7, qw_lo, qw_hi);
-    Setting lowest{k, 0, 0, -1};
-    for (int qr : qrs) {
-      if (qr == 0) continue;
-      const double step = diagonal / std::ldexp(1.0, qr);
-      Setting best{k, std::clamp(qr + qt_offset, qt_lo, qt_hi), qw, qr};
+    Setting lowest{k, 0, 0, {-1, 0}};
+    for (const Level& level : levels) {
+      if (level.qr == 0) continue;
+      const int qr = level.qr;
+      const double step = diagonal / std::exp2(level.bits());
+      Setting best{k, std::clamp(qr + qt_offset, qt_lo, qt_hi), qw, level};
       FAMC_ASSIGN_OR_RETURN(const RdPoint first, sweeper.Evaluate(best));
       double best_cost = RdLagrangianCost(first, energy, step);
       for (int step_count = 0; step_count < o.max_descent_steps; ++step_count) {
         const Setting around = best;
-        const Setting moves[4] = {{k, around.qt, around.qw - 1, qr},
-                                  {k, around.qt, around.qw + 1, qr},
-                                  {k, around.qt - 1, around.qw, qr},
-                                  {k, around.qt + 1, around.qw, qr}};
+        const Setting moves[4] = {{k, around.qt, around.qw - 1, level},
+                                  {k, around.qt, around.qw + 1, level},
+                                  {k, around.qt - 1, around.qw, level},
+                                  {k, around.qt + 1, around.qw, level}};
         for (const Setting& m : moves) {
           if (m.qt < qt_lo || m.qt > qt_hi || m.qw < qw_lo || m.qw > qw_hi) continue;
           FAMC_ASSIGN_OR_RETURN(const RdPoint q, sweeper.Evaluate(m));
@@ -177,13 +194,14 @@ Status RunJoint(Sweeper& sweeper, const RdSweepOptions& o, const std::vector<int
       }
       qt_offset = best.qt - qr;
       qw = best.qw;
-      if (lowest.qr < 0) lowest = best;
+      if (lowest.level.qr < 0) lowest = best;
     }
-    if (std::find(qrs.begin(), qrs.end(), 0) != qrs.end()) {
-      const int base_qt = lowest.qr > 0 ? lowest.qt : 10, base_qw = lowest.qr > 0 ? lowest.qw : qw;
+    if (!levels.empty() && levels.front().qr == 0) {
+      const bool found = lowest.level.qr > 0;
+      const int base_qt = found ? lowest.qt : 10, base_qw = found ? lowest.qw : qw;
       for (int qt = base_qt - 2; qt <= base_qt + 2; qt += 2)
         if (qt >= qt_lo && qt <= qt_hi)
-          FAMC_RETURN_IF_ERROR(sweeper.Evaluate({k, qt, base_qw, 0}).status());
+          FAMC_RETURN_IF_ERROR(sweeper.Evaluate({k, qt, base_qw, Level{}}).status());
     }
   }
   return Status::Ok();
@@ -196,7 +214,7 @@ StatusOr<RdSweepResult> RunRdSweep(Encoder& encoder, const RdSweepOptions& o,
   const Animation& original = encoder.animation();
   const std::vector<int32_t> counts =
       o.cluster_counts.empty() ? DefaultClusterCounts(original.vertex_count) : o.cluster_counts;
-  const size_t qr_count = QrValues(o).size();
+  const size_t qr_count = QrLevels(o).size();
   if (o.search == RdSearch::kGrid) {
     const size_t grid = counts.size() * qr_count * std::max<size_t>(1, o.qt_offsets.size()) *
                         std::max<size_t>(1, o.qw_values.size());
