@@ -146,14 +146,13 @@ INSTANTIATE_TEST_SUITE_P(V1, GoldenStream,
                                                       CodecOrder}),
                          [](const auto& info) { return std::string(info.param.name); });
 
-INSTANTIATE_TEST_SUITE_P(V2, GoldenStream,
-                         ::testing::Values(GoldenCase{"sheet_improved_all_tools", 2, true, false,
-                                                      AllTools},
-                                           GoldenCase{"sheet_original_ld", 2, false, false, LdOnly},
-                                           GoldenCase{"sample6_lift_ld", 2, true, true, LiftLd},
-                                           GoldenCase{"sheet_qr_quarters", 2, true, false,
-                                                      QuarterBits}),
-                         [](const auto& info) { return std::string(info.param.name); });
+INSTANTIATE_TEST_SUITE_P(
+    V2, GoldenStream,
+    ::testing::Values(GoldenCase{"sheet_improved_all_tools", 2, true, false, AllTools},
+                      GoldenCase{"sheet_original_ld", 2, false, false, LdOnly},
+                      GoldenCase{"sample6_lift_ld", 2, true, true, LiftLd},
+                      GoldenCase{"sheet_qr_quarters", 2, true, false, QuarterBits}),
+    [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace
 }  // namespace famc

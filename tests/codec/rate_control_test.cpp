@@ -4,9 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
+#include <memory>
 
 #include "famc/io.h"
 #include "famc/rate_control.h"
+#include "famc/rd_sweep.h"
 #include "synthetic.h"
 #include "test_data.h"
 
@@ -59,6 +62,31 @@ TEST(RateControl, NeverAboveTargetAndNearTheDenseSweepOnCow) {
   auto anim = ReadAnimation(cow);
   ASSERT_TRUE(anim.ok()) << anim.status().ToString();
   CheckRateControl(SubAnimation(*anim, 0, 40), 2.5);
+}
+
+TEST(RdSweep, QuarterBitsAddLevelsBetweenTheWholeQr) {
+  Encoder encoder(std::make_shared<const Animation>(testing::WavySheet(10, 20, true)));
+  RdSweepOptions sweep;
+  sweep.cluster_counts = {6};
+  sweep.search = RdSearch::kGrid;
+  sweep.qt_offsets = {2};
+  sweep.qw_values = {6};
+  sweep.qr_values = {12, 13};
+  sweep.qr_quarters = {2};
+  sweep.measure_sted = false;
+  auto result = RunRdSweep(encoder, sweep);
+  ASSERT_TRUE(result.ok()) << result.status().ToString();
+  // qr 0, 12, 12.5, 13, 13.5.
+  ASSERT_EQ(result->points.size(), 5u);
+  std::map<double, const RdPoint*> by_bits;
+  for (const RdPoint& p : result->points) {
+    by_bits[p.options.qr + p.options.qr_quarters / 4.0] = &p;
+  }
+  ASSERT_EQ(by_bits.size(), 5u);
+  ASSERT_TRUE(by_bits.count(12.5) && by_bits.count(13.5));
+  EXPECT_GT(by_bits[12.5]->bytes, by_bits[12]->bytes);
+  EXPECT_LT(by_bits[12.5]->bytes, by_bits[13]->bytes);
+  EXPECT_LT(by_bits[12.5]->kg, by_bits[12]->kg);
 }
 
 TEST(RateControl, UnreachableTargetIsAClearError) {
