@@ -89,6 +89,32 @@ TEST(RdSweep, QuarterBitsAddLevelsBetweenTheWholeQr) {
   EXPECT_LT(by_bits[12.5]->kg, by_bits[12]->kg);
 }
 
+// Rate control starts from famc rd's own search: its choice is never worse than the best point of
+// that sweep (the joint search by default) under the target.
+TEST(RateControl, StartsFromTheJointSearchOfFamcRd) {
+  auto sample = ReadAnimation(testing::SampleInput());
+  ASSERT_TRUE(sample.ok()) << sample.status().ToString();
+  Encoder encoder(std::make_shared<const Animation>(*sample));
+  RdSweepOptions sweep;
+  sweep.cluster_counts = {6, 24};
+  sweep.qr_values = {6, 8, 10};
+  sweep.measure_sted = false;
+  ASSERT_EQ(sweep.search, RdSearch::kJoint);
+  auto front = RunRdSweep(encoder, sweep);
+  ASSERT_TRUE(front.ok()) << front.status().ToString();
+  for (double target : {1.5, 3.0}) {
+    const double best = BestKgAtOrUnder(front->points, target);
+    ASSERT_LT(best, 1e300) << "no joint-search point under " << target;
+    RateControlOptions rc;
+    rc.target_bpfv = target;
+    rc.sweep = sweep;
+    auto chosen = EncodeAtTargetRate(encoder, rc);
+    ASSERT_TRUE(chosen.ok()) << chosen.status().ToString();
+    EXPECT_LE(chosen->encoded.stats.bpfv, target);
+    EXPECT_LE(chosen->best.kg, best) << "target " << target;
+  }
+}
+
 TEST(RateControl, UnreachableTargetIsAClearError) {
   Encoder encoder(std::make_shared<const Animation>(testing::WavySheet()));
   RateControlOptions rc;

@@ -17,11 +17,11 @@ namespace {
 using rd_internal::KeyOf;
 using rd_internal::ParamKey;
 
-// The sweep of the initial grid (RdSearch::kGrid whatever `sweep.search` says: the local search
-// refines from the grid's best point), reporting the first 80 % of `progress`.
+// The initial sweep, `sweep.search` as given (famc rd's joint search by default, so that rate
+// control starts from the points that famc rd's front is made of), reporting the first 80 % of
+// `progress`.
 StatusOr<RdSweepResult> SweepGrid(Encoder& encoder, RdSweepOptions sweep, bool measure_sted,
                                   const ProgressContext& progress) {
-  sweep.search = RdSearch::kGrid;
   sweep.measure_sted = measure_sted;
   ProgressContext sweep_progress;
   sweep_progress.cancel = progress.cancel;
