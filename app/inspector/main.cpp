@@ -14,7 +14,8 @@
 // PATH is an animation file (a .gltf/.glb is sampled at --fps, default its key times, over
 // --animation, default the first) or a folder of frames. --screenshot saves the window once PATH is
 // loaded (or at once without PATH) and quits; --export waits for the first live encode of PATH,
-// writes the views' image plus OUT.json (parameters, camera, measures) and quits; --save-stream
+// writes the views' image plus OUT.json (parameters, camera, measures) at --frame, or without it
+// at the encode's frame of largest KG, and quits; --save-stream
 // waits for the same encode and writes its .famc stream (with --export: after the export), so
 // that `famc encode PATH -o c.famc --params OUT.json` can be compared with it; --report waits
 // for the first live encode, computes the RD fronts (not with --report-no-rd), writes the HTML or
@@ -38,6 +39,7 @@
 #include "famc/widgets/animation_loader.h"
 #include "famc/widgets/animation_opener.h"
 #include "famc/widgets/comparison_views.h"
+#include "famc/widgets/core/heatmap_values.h"
 #include "famc/widgets/encode_controller.h"
 #include "famc/widgets/encode_panel.h"
 #include "famc/widgets/inspector_window.h"
@@ -85,7 +87,11 @@ int main(int argc, char** argv) {
   const QCommandLineOption version_option = parser.addVersionOption();
   parser.addPositionalArgument("path", "Animation file or folder of frames to open.", "[PATH]");
   QCommandLineOption screenshot_option("screenshot", "Save the window to FILE and quit.", "FILE");
-  QCommandLineOption frame_option("frame", "Show frame N (0-based) after loading.", "N", "0");
+  QCommandLineOption frame_option(
+      "frame",
+      "Show frame N (0-based) after loading. Without it, --export shows the frame with the "
+      "largest KG of the encode (frame 0 is the key frame, whose error is too small to see).",
+      "N", "0");
   QCommandLineOption export_option("export", "Export the views and a JSON sidecar and quit.",
                                    "FILE");
   QCommandLineOption views_option("views", "Views to export: both, original or decoded.", "V",
@@ -218,9 +224,17 @@ int main(int argc, char** argv) {
   if (!export_path.isEmpty() || !stream_path.isEmpty()) {
     auto* controller = window.encodeController();
     const bool legend = view_options->legend;
-    auto write_and_quit = [&window, export_path, stream_path, views, scale, legend, frame_camera] {
+    const bool worst_frame = !parser.isSet(frame_option);
+    auto write_and_quit = [&window, export_path, stream_path, views, scale, legend, frame_camera,
+                           worst_frame] {
       QTimer::singleShot(
-          300, &window, [&window, export_path, stream_path, views, scale, legend, frame_camera] {
+          300, &window,
+          [&window, export_path, stream_path, views, scale, legend, frame_camera, worst_frame] {
+            const auto& outcome = window.encodeController()->lastResult();
+            if (worst_frame && outcome != nullptr) {
+              const int worst = famc::widgets::WorstFrame(famc::widgets::PerFrameKg(*outcome));
+              if (worst >= 0) window.timeline()->setFrame(worst);
+            }
             if (frame_camera) window.views()->frameCamera();
             famc::Status status;
             if (!export_path.isEmpty())

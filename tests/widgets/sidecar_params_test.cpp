@@ -10,7 +10,11 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <filesystem>
+#include <span>
 
+#include "famc/decoder.h"
+#include "famc/io.h"
+#include "famc/metrics.h"
 #include "famc/option_table.h"
 #include "famc/widgets/animation_loader.h"
 #include "famc/widgets/animation_opener.h"
@@ -116,6 +120,22 @@ class SidecarParamsTest : public QObject {
     QVERIFY(!expected.isEmpty());
     QCOMPARE(static_cast<qint64>(expected.size()),
              static_cast<qint64>(sidecar["measures"].toObject()["bytes"].toDouble()));
+    // Without --frame the export shows the frame of largest KG (frame 0 is the key frame).
+    {
+      auto original = famc::ReadAnimation(Sample().toStdString());
+      QVERIFY(original.ok());
+      auto decoded = famc::Decode(std::span<const uint8_t>(
+          reinterpret_cast<const uint8_t*>(expected.constData()), expected.size()));
+      QVERIFY(decoded.ok());
+      auto analysis = famc::AnalyzeError(*original, decoded->animation, {}, true, false);
+      QVERIFY(analysis.ok());
+      int worst = 0;
+      for (int f = 1; f < static_cast<int>(analysis->frames.size()); ++f) {
+        if (analysis->frames[f].kg > analysis->frames[worst].kg) worst = f;
+      }
+      QVERIFY(worst > 0);
+      QCOMPARE(sidecar["frame"].toInt(), worst);
+    }
 
     // The sidecar's "reproduce": famc encode INPUT -o x.famc --params x.json.
     QStringList reproduce = sidecar["reproduce"].toString().split(' ');
