@@ -195,8 +195,9 @@ int main(int argc, char** argv) {
   const int right_renders_before = right->renderCount();
   // One frame: set it on both views (each schedules a repaint, as the inspector's timeline
   // does), then let the event loop paint. The frame is done when both views have rendered it
-  // (VTK render counters) and the window has been composed (famc::widgets::VtkViewWidget::frameSwapped); only
-  // then does the next frame start. A watchdog fails the run if a frame never renders.
+  // (VTK render counters) and the window has been composed
+  // (famc::widgets::VtkViewWidget::frameSwapped); only then does the next frame start. A watchdog
+  // fails the run if a frame never renders.
   int next = 0;
   int left_target = 0, right_target = 0;
   bool waiting = false;

@@ -10,9 +10,9 @@
 #include <QMimeData>
 #include <QPainter>
 #include <QScreen>
-#include <QStyle>
 #include <QScrollArea>
 #include <QSettings>
+#include <QStyle>
 #include <QUrl>
 #include <QVBoxLayout>
 
@@ -163,9 +163,8 @@ void InspectorWindow::CreateDocks() {
   histogram_dock->raise();
   resizeDocks({encode_dock}, {kLeftDockWidth}, Qt::Horizontal);
   resizeDocks({encode_dock, readouts_dock}, {3, 1}, Qt::Vertical);
-  resizeDocks({heatmap_dock, rd_dock, histogram_dock}, {kHeatmapDockWidth, kRdDockWidth,
-                                                        kHistogramDockWidth},
-              Qt::Horizontal);
+  resizeDocks({heatmap_dock, rd_dock, histogram_dock},
+              {kHeatmapDockWidth, kRdDockWidth, kHistogramDockWidth}, Qt::Horizontal);
   resizeDocks({rd_dock}, {kBottomDockHeight}, Qt::Vertical);
   connect(session_, &InspectionSession::selectedVertexChanged, vertex_dock, [vertex_dock](int v) {
     if (v >= 0) vertex_dock->raise();
