@@ -12,9 +12,10 @@ namespace famc {
 
 double StreamHeader::transform_step() const { return bbox_diagonal / std::ldexp(1.0, qt); }
 double StreamHeader::weight_step() const { return 1.0 / std::ldexp(1.0, qw); }
-double StreamHeader::residual_step() const {
-  return bbox_diagonal / std::exp2(qr + qr_quarters / 4.0);
+double ResidualStep(double bbox_diagonal, int qr, int quarters) {
+  return bbox_diagonal / std::exp2(qr + quarters / 4.0);
 }
+double StreamHeader::residual_step() const { return ResidualStep(bbox_diagonal, qr, qr_quarters); }
 
 namespace {
 uint8_t ImprovementBits(const Improvements& i) {

@@ -60,8 +60,12 @@ struct StreamHeader {
   }
   double transform_step() const;
   double weight_step() const;
-  double residual_step() const;
+  double residual_step() const;  // ResidualStep(bbox_diagonal, qr, qr_quarters)
 };
+
+// The residual quantiser's step: d / 2^(qr + quarters / 4) (famc/options.h), for the encoder and
+// the header alike.
+double ResidualStep(double bbox_diagonal, int qr, int quarters);
 
 // bytes x per_byte, saturated at INT64_MAX: how many coded items Limits' *_per_byte
 // fields allow a chunk of `bytes` bytes (per_byte < 0 counts as 0).

@@ -312,7 +312,7 @@ StatusOr<ResidualsStage> RunResidualsStage(const Animation& anim, const KeyFrame
   const std::vector<float>& key_positions = key_frame.encoding.decoded_positions;
   std::copy(key_positions.begin(), key_positions.end(), out.reconstruction.begin());
   ResidualSegmentParams rp;
-  rp.step = key_frame.bbox_diagonal / std::exp2(key.qr + key.qr_quarters / 4.0);
+  rp.step = ResidualStep(key_frame.bbox_diagonal, key.qr, key.qr_quarters);
   rp.block_frames = key.dct_block;
   rp.mode = key.mode;
   rp.neighbour_contexts = key.neighbour_contexts;
