@@ -148,6 +148,8 @@ const char* KeyFrameVariantName(int variant) {
       return "edgebreaker+context-order";
     case 3:
       return "edgebreaker, codec order";
+    case 4:
+      return "edgebreaker+vertex-order";
     default:
       return "unknown";
   }
@@ -160,6 +162,7 @@ nlohmann::json KeyFrameJson(const StreamInfo& i) {
   return {{"variant", k.variant},
           {"variant_name", KeyFrameVariantName(k.variant)},
           {"vertex_order", k.vertex_order == VertexOrder::kCodec ? "codec" : "keep"},
+          {"triangle_order", k.triangle_order == TriangleOrder::kCodec ? "codec" : "keep"},
           {"bytes", i.chunk_bytes.key_frame},
           {"draco_bytes", k.draco_bytes},
           {"order_bytes", k.order_bytes},
@@ -178,11 +181,12 @@ static std::string KeyFrameText(const StreamInfo& i) {
   char head[256], split[96] = "";
   std::snprintf(
       head, sizeof head,
-      "key frame    %s, vertex order %s: %.2f bits/vertex\n"
+      "key frame    %s, vertex order %s, triangle order %s: %.2f bits/vertex\n"
       "  draco (connectivity + positions) %8llu  %6.2f bpv\n",
       KeyFrameVariantName(k.variant), k.vertex_order == VertexOrder::kCodec ? "codec" : "keep",
-      bpv(i.chunk_bytes.key_frame), (unsigned long long)k.draco_bytes, bpv(k.draco_bytes));
-  if (k.order_vertex_bytes + k.order_triangle_bytes > 0) {  // variant 2 records the split
+      k.triangle_order == TriangleOrder::kCodec ? "codec" : "keep", bpv(i.chunk_bytes.key_frame),
+      (unsigned long long)k.draco_bytes, bpv(k.draco_bytes));
+  if (k.order_vertex_bytes + k.order_triangle_bytes > 0) {  // variants 2 and 4 record the split
     std::snprintf(split, sizeof split, " (vertices %.2f, triangles %.2f bpv)",
                   bpv(k.order_vertex_bytes), bpv(k.order_triangle_bytes));
   }

@@ -1,9 +1,10 @@
 // The key-frame benchmark: for each input (a sequence folder or mesh file), frame 0's key-frame
 // chunk in bits per vertex, split into Draco (connectivity + positions) and order side
 // information (vertex order, triangle order), for the old symbol-coded order at compression
-// level 7 (the codec before issue 18), the chosen chunk at level 10, and Draco's own edgebreaker
-// at level 10 without side information (what `draco_encoder -qp BITS -cl 10` writes for a
-// positions-only mesh), and the ratio of the chosen chunk to it.
+// level 7 (the codec before issue 18), the chosen chunk with both orders kept
+// (`--triangle-order keep`) and with the vertex order only (the default), and Draco's own
+// edgebreaker at level 10 without side information (what `draco_encoder -qp BITS -cl 10` writes
+// for a positions-only mesh), and the ratios to it.
 //
 //   bench_keyframe [--bits N] INPUT...
 #include <cstdio>
@@ -53,18 +54,23 @@ int main(int argc, char** argv) {
     before.position_bits = bits;
     before.compression_level = 7;
     before.try_context_order = false;
-    famc::KeyFrameOptions after;
+    before.try_vertex_order = false;
+    famc::KeyFrameOptions after;  // the vertex and triangle order kept (--triangle-order keep)
     after.position_bits = bits;
+    famc::KeyFrameOptions vertices = after;  // the vertex order kept (the default)
+    vertices.keep_triangle_order = false;
     auto old_enc = famc::EncodeKeyFrame(anim->vertex_count, anim->triangles, frame, before);
     auto new_enc = famc::EncodeKeyFrame(anim->vertex_count, anim->triangles, frame, after);
+    auto vertex_enc = famc::EncodeKeyFrame(anim->vertex_count, anim->triangles, frame, vertices);
     auto draco = famc::EncodeDracoMesh(anim->vertex_count, anim->triangles, frame, false,
                                        famc::DracoMethod::kEdgebreaker, after);
-    if (!old_enc.ok() || !new_enc.ok() || !draco.ok()) {
+    if (!old_enc.ok() || !new_enc.ok() || !vertex_enc.ok() || !draco.ok()) {
       std::fprintf(stderr, "%s: encoding failed\n", argv[i]);
       return 1;
     }
     PrintRow("before (cl 7, symbols)", *old_enc, v);
-    PrintRow("after (cl 10)", *new_enc, v);
+    PrintRow("keep both orders", *new_enc, v);
+    PrintRow("keep the vertex order", *vertex_enc, v);
     std::printf("  %-22s total %7.2f\n", "sequential (variant 0)",
                 new_enc->sizes.sequential_total_bytes * 8.0 / v);
     std::printf("  %-22s total %7.2f\n", "draco cl 10 (no order)", draco->size() * 8.0 / v);
@@ -79,9 +85,10 @@ int main(int argc, char** argv) {
                   connectivity->size() * 8.0 / v,
                   (double(draco->size()) - double(connectivity->size())) * 8.0 / v);
     }
-    std::printf("  ratio to draco: before %.3f, after %.3f\n",
+    std::printf("  ratio to draco: before %.3f, both orders %.3f, vertex order %.3f\n",
                 double(old_enc->sizes.total_bytes) / draco->size(),
-                double(new_enc->sizes.total_bytes) / draco->size());
+                double(new_enc->sizes.total_bytes) / draco->size(),
+                double(vertex_enc->sizes.total_bytes) / draco->size());
   }
   return 0;
 }

@@ -13,6 +13,7 @@
 #include "famc/file_util.h"
 #include "famc/io.h"
 #include "famc/metrics.h"
+#include "famc/vertex_order.h"
 #include "test_data.h"
 
 namespace {
@@ -81,22 +82,30 @@ TEST_F(CodecCli, EncodeJsonReportsTheSecondsOfEveryStage) {
   EXPECT_LE(sum, j["encode_s"].template get<double>());
 }
 
+// The default keeps the vertex order and writes the input's triangles in Draco's order;
+// `--triangle-order keep` writes the input's list exactly.
 TEST_F(CodecCli, DecodeWritesEveryFrameWithTheInputConnectivity) {
-  const fs::path stream = dir_ / "s.famc";
-  ASSERT_EQ(
-      RunCombined("encode " + sample_ + " -o " + stream.string() + " --clusters 8 -q").exit_code,
-      0);
-  const auto r = RunCombined("decode " + stream.string() + " -o " + (dir_ / "out").string() +
-                             " --format obj -q");
-  ASSERT_EQ(r.exit_code, 0) << r.out;
-  auto original = famc::ReadAnimation(sample_);
-  auto decoded = famc::ReadAnimation(dir_ / "out");
-  ASSERT_TRUE(original.ok() && decoded.ok()) << decoded.status().ToString();
-  EXPECT_EQ(decoded->frame_count, original->frame_count);
-  EXPECT_EQ(decoded->triangles, original->triangles);
-  auto m = famc::MeasureError(*original, *decoded);
-  ASSERT_TRUE(m.ok());
-  EXPECT_LT(m->kg, 5.0);
+  for (const std::string triangle_order : {"codec", "keep"}) {
+    const fs::path stream = dir_ / "s.famc";
+    ASSERT_EQ(RunCombined("encode " + sample_ + " -o " + stream.string() +
+                          " --clusters 8 -q --triangle-order " + triangle_order)
+                  .exit_code,
+              0);
+    const auto r = RunCombined("decode " + stream.string() + " -o " + (dir_ / "out").string() +
+                               " --format obj -q");
+    ASSERT_EQ(r.exit_code, 0) << r.out;
+    auto original = famc::ReadAnimation(sample_);
+    auto decoded = famc::ReadAnimation(dir_ / "out");
+    ASSERT_TRUE(original.ok() && decoded.ok()) << decoded.status().ToString();
+    EXPECT_EQ(decoded->frame_count, original->frame_count);
+    if (triangle_order == "keep")
+      EXPECT_EQ(decoded->triangles, original->triangles);
+    else
+      EXPECT_TRUE(famc::SameTriangleSet(decoded->triangles, original->triangles));
+    auto m = famc::MeasureError(*original, *decoded);
+    ASSERT_TRUE(m.ok());
+    EXPECT_LT(m->kg, 5.0);
+  }
 }
 
 TEST_F(CodecCli, HighBitCountsRoundTripBelowKg001) {

@@ -12,6 +12,7 @@
 #include <iterator>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "cli_runner.h"
@@ -111,40 +112,53 @@ TEST_F(EvalCliTest, HumanOutputNamesEveryMeasure) {
     EXPECT_NE(r.out.find(label), std::string::npos) << label << " in\n" << r.out;
 }
 
-// `--vertex-order codec` decodes in the codec's vertex order; eval maps it back, so a high-bit
-// round trip measures as small an error as with the order kept. info names the order.
-class EvalVertexOrderTest : public EvalCliTest,
-                            public ::testing::WithParamInterface<const char*> {};
+// `--vertex-order codec` decodes in the codec's vertex order and `--triangle-order codec` (the
+// default) in Draco's triangle order; eval maps both back, so a high-bit round trip measures as
+// small an error as with the orders kept. info names the orders. Parameter: vertex order,
+// triangle order.
+class EvalVertexOrderTest
+    : public EvalCliTest,
+      public ::testing::WithParamInterface<std::pair<const char*, const char*>> {};
 
 // The bundled sample makes Draco split vertices (the codec then keeps the order), so these use
 // a wavy sheet, which it does not split.
 TEST_P(EvalVertexOrderTest, HighBitRoundTripGivesSmallKg) {
-  const std::string order = GetParam();
-  const fs::path input = dir_ / "sheet.pc2", stream = dir_ / "s.famc", decoded = dir_ / "d.pc2";
+  const std::string order = GetParam().first, triangle_order = GetParam().second;
+  const fs::path input = dir_ / "sheet.pc2", stream = dir_ / "s.famc", decoded = dir_ / "d.glb";
   ASSERT_TRUE(famc::WritePc2(famc::testing::WavySheet(16, 12, false), input).ok());
   ASSERT_TRUE(
       famc::WriteMeshFrame(famc::testing::WavySheet(16, 12, false), 0, dir_ / "sheet.obj").ok());
   CliResult r = RunFamc("encode " + Quoted(input) + " -q --qt 16 --qw 12 --qr 16 --key-bits 20" +
-                        " --vertex-order " + order + " -o " + Quoted(stream));
+                        " --vertex-order " + order + " --triangle-order " + triangle_order +
+                        " -o " + Quoted(stream));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   r = RunFamc("info " + Quoted(stream) + " --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto info = nlohmann::json::parse(r.out);
   EXPECT_EQ(info["key_frame"]["vertex_order"], order);
+  EXPECT_EQ(info["key_frame"]["triangle_order"], order == "codec" ? "codec" : triangle_order);
   EXPECT_EQ(info["key_frame"]["order_bytes"].get<int>() == 0, order == "codec");
+  EXPECT_EQ(info["key_frame"]["order_triangle_bytes"].get<int>() > 0,
+            order == "keep" && triangle_order == "keep");
   r = RunFamc("info " + Quoted(stream));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("vertex order " + order), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("draco (connectivity + positions)"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("order side information"), std::string::npos) << r.out;
-  r = RunFamc("decode -q " + Quoted(stream) + " --format pc2 -o " + Quoted(decoded));
+  // glb carries the decoded triangle list, which eval checks against the original's.
+  r = RunFamc("decode -q " + Quoted(stream) + " --format glb -o " + Quoted(decoded));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   r = RunFamc("eval " + Quoted(input) + " " + Quoted(decoded) + " --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_LT(nlohmann::json::parse(r.out)["kg"].get<double>(), 0.01);
 }
 
-INSTANTIATE_TEST_SUITE_P(Orders, EvalVertexOrderTest, ::testing::Values("keep", "codec"));
+INSTANTIATE_TEST_SUITE_P(Orders, EvalVertexOrderTest,
+                         ::testing::Values(std::pair{"keep", "codec"}, std::pair{"keep", "keep"},
+                                           std::pair{"codec", "codec"}),
+                         [](const auto& info) {
+                           return std::string(info.param.first) + "_triangles_" + info.param.second;
+                         });
 
 TEST_F(EvalCliTest, MissingInputFailsWithMessage) {
   const CliResult r = RunFamc("eval " + Quoted(sample_) + " " + Quoted(dir_ / "missing.pc2"));

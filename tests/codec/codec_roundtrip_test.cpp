@@ -7,6 +7,7 @@
 #include "famc/encoder.h"
 #include "famc/io.h"
 #include "famc/metrics.h"
+#include "famc/vertex_order.h"
 #include "synthetic.h"
 #include "test_data.h"
 
@@ -19,19 +20,29 @@ EncoderOptions FastOptions() {
   return o;
 }
 
+// Both triangle orders: the decoder's positions are the reconstruction's bit for bit, and its
+// triangle list is the input's (kept) or the same triangles in Draco's order (the default).
 TEST(CodecRoundTrip, DecoderOutputEqualsEncoderReconstructionBitForBit) {
   const Animation a = testing::WavySheet();
   for (const auto& imp : {Improvements::None(), Improvements::All()}) {
-    EncoderOptions o = FastOptions();
-    o.improvements = imp;
-    auto enc = EncodeAnimation(a, o);
-    ASSERT_TRUE(enc.ok()) << enc.status().ToString();
-    auto dec = Decode(enc->bytes);
-    ASSERT_TRUE(dec.ok()) << dec.status().ToString();
-    ASSERT_EQ(dec->animation.positions.size(), enc->reconstruction.positions.size());
-    EXPECT_EQ(0, std::memcmp(dec->animation.positions.data(), enc->reconstruction.positions.data(),
-                             enc->reconstruction.positions.size() * sizeof(float)));
-    EXPECT_EQ(dec->animation.triangles, a.triangles);
+    for (const TriangleOrder order : {TriangleOrder::kCodec, TriangleOrder::kKeep}) {
+      EncoderOptions o = FastOptions();
+      o.improvements = imp;
+      o.triangle_order = order;
+      auto enc = EncodeAnimation(a, o);
+      ASSERT_TRUE(enc.ok()) << enc.status().ToString();
+      auto dec = Decode(enc->bytes);
+      ASSERT_TRUE(dec.ok()) << dec.status().ToString();
+      ASSERT_EQ(dec->animation.positions.size(), enc->reconstruction.positions.size());
+      EXPECT_EQ(0,
+                std::memcmp(dec->animation.positions.data(), enc->reconstruction.positions.data(),
+                            enc->reconstruction.positions.size() * sizeof(float)));
+      EXPECT_EQ(enc->reconstruction.triangles, a.triangles);
+      if (order == TriangleOrder::kKeep)
+        EXPECT_EQ(dec->animation.triangles, a.triangles);
+      else
+        EXPECT_TRUE(SameTriangleSet(dec->animation.triangles, a.triangles));
+    }
   }
 }
 

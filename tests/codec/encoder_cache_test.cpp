@@ -46,6 +46,8 @@ constexpr OptionRow kOptionRows[] = {
      FirstStage::kKeyFrame},
     {"vertex_order", [](EncoderOptions& o) { o.vertex_order = VertexOrder::kCodec; },
      FirstStage::kKeyFrame},
+    {"triangle_order", [](EncoderOptions& o) { o.triangle_order = TriangleOrder::kKeep; },
+     FirstStage::kKeyFrame},
     {"threshold", [](EncoderOptions& o) { o.threshold *= 4; }, FirstStage::kSegmentation},
     {"target_clusters", [](EncoderOptions& o) { o.target_clusters = 6; },
      FirstStage::kSegmentation},

@@ -6,7 +6,8 @@
 // only those, with FAMC_UPDATE_GOLDEN=1 and --gtest_filter naming them; the older files stay as
 // they are. sheet_improved, sheet_original and sample6_improved have the edgebreaker key frame with
 // the symbol-coded order (variant 1); sheet_context_order the context-coded order (variant 2);
-// sheet_codec_order the codec's order (variant 3).
+// sheet_codec_order the codec's order (variant 3); sheet_vertex_order the version-2 vertex order
+// with the codec's triangle order (variant 4).
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -143,7 +144,8 @@ INSTANTIATE_TEST_SUITE_P(V1, GoldenStream,
                                            GoldenCase{"sample6_improved", 1, true, true},
                                            GoldenCase{"sheet_context_order", 1, true, false},
                                            GoldenCase{"sheet_codec_order", 1, true, false,
-                                                      CodecOrder}),
+                                                      CodecOrder},
+                                           GoldenCase{"sheet_vertex_order", 1, true, false}),
                          [](const auto& info) { return std::string(info.param.name); });
 
 INSTANTIATE_TEST_SUITE_P(

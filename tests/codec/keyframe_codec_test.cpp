@@ -202,6 +202,7 @@ TEST(KeyFrameCodec, EdgebreakerHandlesSplitVerticesExactly) {
   m.triangles.push_back({m.triangles[20][0], m.triangles[20][1], m.vertex_count - 1});
   KeyFrameOptions symbols;
   symbols.try_context_order = false;
+  symbols.try_vertex_order = false;
   const KeyFrameEncoding encoded = EncodeOrDie(m, symbols);
   EXPECT_GT(encoded.sizes.edgebreaker_total_bytes, 0);
   EXPECT_EQ(encoded.variant, KeyFrameVariant::kEdgebreaker);

@@ -42,6 +42,8 @@ KeyFrameOptions OptionsFor(KeyFrameVariant variant) {
   options.try_edgebreaker = variant != KeyFrameVariant::kSequential;
   options.try_symbol_order = variant == KeyFrameVariant::kEdgebreaker;
   options.try_context_order = variant == KeyFrameVariant::kEdgebreakerContext;
+  options.try_vertex_order = variant == KeyFrameVariant::kEdgebreakerVertexOrder;
+  options.keep_triangle_order = variant != KeyFrameVariant::kEdgebreakerVertexOrder;
   options.codec_order = variant == KeyFrameVariant::kCodecOrder;
   return options;
 }
@@ -121,7 +123,8 @@ INSTANTIATE_TEST_SUITE_P(Variants, KeyFrameCorruption,
                          ::testing::Values(KeyFrameVariant::kSequential,
                                            KeyFrameVariant::kEdgebreaker,
                                            KeyFrameVariant::kEdgebreakerContext,
-                                           KeyFrameVariant::kCodecOrder),
+                                           KeyFrameVariant::kCodecOrder,
+                                           KeyFrameVariant::kEdgebreakerVertexOrder),
                          [](const auto& info) { return std::to_string(int(info.param)); });
 
 TEST(KeyFrameCodec, RandomBytesGiveErrorOrValidMesh) {
@@ -129,7 +132,7 @@ TEST(KeyFrameCodec, RandomBytesGiveErrorOrValidMesh) {
   for (int trial = 0; trial < 300; ++trial) {
     std::vector<uint8_t> bytes(rng() % 200);
     for (uint8_t& b : bytes) b = static_cast<uint8_t>(rng());
-    if (!bytes.empty() && trial % 2 == 0) bytes[0] = static_cast<uint8_t>(trial % 5);  // 4: unknown
+    if (!bytes.empty() && trial % 2 == 0) bytes[0] = static_cast<uint8_t>(trial % 6);  // 5: unknown
     ExpectErrorOrValidMesh(bytes);
   }
 }

@@ -17,15 +17,24 @@ using testing::EncodeOrDie;
 using testing::GridMesh;
 using testing::TestMesh;
 
+// Variant 4 (keyframe_vertex_order_test.cpp) off: the two older order codings alone.
 KeyFrameOptions ContextOnly() {
   KeyFrameOptions options;
   options.try_symbol_order = false;
+  options.try_vertex_order = false;
   return options;
 }
 
 KeyFrameOptions SymbolsOnly() {
   KeyFrameOptions options;
   options.try_context_order = false;
+  options.try_vertex_order = false;
+  return options;
+}
+
+KeyFrameOptions SymbolsAndContext() {
+  KeyFrameOptions options;
+  options.try_vertex_order = false;
   return options;
 }
 
@@ -70,7 +79,7 @@ TEST(KeyFrameContextOrder, RotatedCornersAndReversedTrianglesRoundTrip) {
 TEST(KeyFrameContextOrder, ChosenWhenSmallerThanTheSymbolCodedOrder) {
   const TestMesh m = GridMesh(30, 20);
   const KeyFrameEncoding symbols = EncodeOrDie(m, SymbolsOnly());
-  const KeyFrameEncoding both = EncodeOrDie(m);
+  const KeyFrameEncoding both = EncodeOrDie(m, SymbolsAndContext());
   ASSERT_EQ(symbols.variant, KeyFrameVariant::kEdgebreaker);
   EXPECT_EQ(both.variant, KeyFrameVariant::kEdgebreakerContext);
   EXPECT_LT(both.sizes.total_bytes, symbols.sizes.total_bytes);

@@ -1,11 +1,15 @@
 // Round trip of every shared sequence at high bit counts (qt = qw = qr = 16): KG under 0.01, the
-// same vertex order and the same connectivity. Each sequence skips when ../shared/data lacks it.
+// same vertex order and the same connectivity (the same triangles in Draco's order by default,
+// the input's list with the triangle order kept). Each sequence skips when ../shared/data lacks
+// it.
 #include <gtest/gtest.h>
 
 #include "famc/decoder.h"
 #include "famc/encoder.h"
 #include "famc/io.h"
 #include "famc/metrics.h"
+#include "famc/vertex_order.h"
+#include "keyframe/keyframe_codec.h"
 #include "test_data.h"
 
 namespace famc {
@@ -28,8 +32,17 @@ TEST_P(SharedRoundTrip, HighBitCountsGiveKgUnder001WithTheSameOrderAndConnectivi
   ASSERT_TRUE(enc.ok()) << enc.status().ToString();
   auto dec = Decode(enc->bytes);
   ASSERT_TRUE(dec.ok()) << dec.status().ToString();
-  EXPECT_EQ(dec->animation.triangles, anim->triangles);
+  // The default keeps the vertex order and lets Draco order the triangles.
+  EXPECT_TRUE(SameTriangleSet(dec->animation.triangles, anim->triangles));
   EXPECT_EQ(dec->animation.vertex_count, anim->vertex_count);
+  // With the triangle order kept, the key frame gives back the input's list exactly.
+  KeyFrameOptions keep;
+  keep.position_bits = o.key_position_bits;
+  auto key = EncodeKeyFrame(anim->vertex_count, anim->triangles, anim->frame(0), keep);
+  ASSERT_TRUE(key.ok()) << key.status().ToString();
+  auto key_decoded = DecodeKeyFrame(key->bytes);
+  ASSERT_TRUE(key_decoded.ok()) << key_decoded.status().ToString();
+  EXPECT_EQ(key_decoded->triangles, anim->triangles);
   auto kg = KarniGotsmanError(*anim, dec->animation);
   ASSERT_TRUE(kg.ok()) << kg.status().ToString();
   EXPECT_LT(*kg, 0.01) << GetParam();

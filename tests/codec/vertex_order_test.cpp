@@ -8,6 +8,7 @@
 
 #include "famc/decoder.h"
 #include "famc/encoder.h"
+#include "famc/metrics.h"
 #include "famc/vertex_order.h"
 #include "keyframe/keyframe_codec.h"
 #include "keyframe_test_meshes.h"
@@ -89,16 +90,60 @@ TEST(VertexOrder, KeepOrderStreamSaysSoAndAlignsAsItIs) {
   const Animation input = testing::WavySheet(10, 8, false);
   EncoderOptions options;
   options.target_clusters = 4;
+  options.triangle_order = TriangleOrder::kKeep;
   auto encoded = EncodeAnimation(input, options);
   ASSERT_TRUE(encoded.ok()) << encoded.status().ToString();
   EXPECT_TRUE(encoded->input_of_coded.empty());
   auto decoded = Decode(encoded->bytes);
   ASSERT_TRUE(decoded.ok()) << decoded.status().ToString();
   EXPECT_EQ(decoded->info.key_frame.vertex_order, VertexOrder::kKeep);
+  EXPECT_EQ(decoded->info.key_frame.triangle_order, TriangleOrder::kKeep);
   EXPECT_EQ(decoded->animation.triangles, input.triangles);
   auto aligned = AlignToOriginal(input, decoded->animation);
   ASSERT_TRUE(aligned.ok());
   EXPECT_EQ(aligned->positions, decoded->animation.positions);
+}
+
+// The default: vertices in the input's order, the triangles in Draco's. The encoder's
+// reconstruction has the decoder's positions and the input's list, and both measure against
+// the original (the same triangles in another order).
+TEST(VertexOrder, DefaultKeepsTheVerticesAndLetsTheCodecOrderTheTriangles) {
+  Animation input = testing::WavySheet(10, 8, false);
+  std::reverse(input.triangles.begin(), input.triangles.end());  // surely not Draco's order
+  EncoderOptions options;
+  options.target_clusters = 4;
+  auto encoded = EncodeAnimation(input, options);
+  ASSERT_TRUE(encoded.ok()) << encoded.status().ToString();
+  EXPECT_TRUE(encoded->input_of_coded.empty());
+  auto decoded = Decode(encoded->bytes);
+  ASSERT_TRUE(decoded.ok()) << decoded.status().ToString();
+  EXPECT_EQ(decoded->info.key_frame.variant,
+            static_cast<int>(KeyFrameVariant::kEdgebreakerVertexOrder));
+  EXPECT_EQ(decoded->info.key_frame.vertex_order, VertexOrder::kKeep);
+  EXPECT_EQ(decoded->info.key_frame.triangle_order, TriangleOrder::kCodec);
+  EXPECT_EQ(decoded->info.key_frame.order_triangle_bytes, 0u);
+  EXPECT_NE(decoded->animation.triangles, input.triangles);
+  EXPECT_TRUE(SameTriangleSet(decoded->animation.triangles, input.triangles));
+  EXPECT_EQ(encoded->reconstruction.triangles, input.triangles);
+  EXPECT_EQ(decoded->animation.positions, encoded->reconstruction.positions);
+  auto measured = AnalyzeError(input, decoded->animation, {}, false, false);
+  ASSERT_TRUE(measured.ok()) << measured.status().ToString();
+  auto reference = AnalyzeError(input, encoded->reconstruction, {}, false, false);
+  ASSERT_TRUE(reference.ok()) << reference.status().ToString();
+  EXPECT_EQ(measured->measures.kg, reference->measures.kg);
+  EXPECT_EQ(measured->measures.sted, reference->measures.sted);
+  EXPECT_EQ(decoded->partition, encoded->partition);
+  auto aligned = AlignToOriginal(input, decoded->animation);
+  ASSERT_TRUE(aligned.ok()) << aligned.status().ToString();
+  EXPECT_EQ(aligned->triangles, input.triangles);
+  EXPECT_EQ(aligned->positions, decoded->animation.positions);
+}
+
+TEST(VertexOrder, SameTriangleSetIgnoresOrderAndRotationButNotOrientation) {
+  const std::vector<Triangle> a = {{0, 1, 2}, {2, 1, 3}};
+  EXPECT_TRUE(SameTriangleSet(a, std::vector<Triangle>{{1, 3, 2}, {1, 2, 0}}));
+  EXPECT_FALSE(SameTriangleSet(a, std::vector<Triangle>{{0, 2, 1}, {2, 1, 3}}));  // flipped
+  EXPECT_FALSE(SameTriangleSet(a, std::vector<Triangle>{{0, 1, 2}}));
 }
 
 TEST(VertexOrder, AlignRefusesAnUnrelatedConnectivity) {

@@ -93,6 +93,15 @@ class ReadoutsPanelTest : public QObject {
     bar.setChunkBytes(Outcome().stats.chunk_bytes, key);
     QVERIFY(bar.toolTip().contains("Draco (connectivity + positions): 200 bytes"));
     QVERIFY(bar.toolTip().contains("order: 90 bytes"));
+    key.order_vertex_bytes = 30;
+    key.order_triangle_bytes = 60;
+    bar.setChunkBytes(Outcome().stats.chunk_bytes, key);
+    QVERIFY(bar.toolTip().contains("vertex order: 30 bytes"));
+    QVERIFY(bar.toolTip().contains("triangle order: 60 bytes"));
+    key.order_triangle_bytes = 0;
+    key.triangle_order = famc::TriangleOrder::kCodec;
+    bar.setChunkBytes(Outcome().stats.chunk_bytes, key);
+    QVERIFY(bar.toolTip().contains("triangle order: the codec's"));
     key.vertex_order = famc::VertexOrder::kCodec;
     key.order_bytes = 0;
     bar.setChunkBytes(Outcome().stats.chunk_bytes, key);

@@ -60,13 +60,15 @@ struct ChunkBytes {
 // The key-frame chunk's coding: how it keeps the order, and its parts in bytes.
 struct KeyFrameInfo {
   // 0 Draco sequential (order kept by Draco), 1 edgebreaker + symbol-coded order, 2 edgebreaker
-  // + context-coded order (CABAC), 3 edgebreaker in the codec's order (no order information).
+  // + context-coded order (CABAC), 3 edgebreaker in the codec's order (no order information),
+  // 4 edgebreaker + context-coded vertex order (version 2), with the triangle order or not.
   int variant = 0;
-  VertexOrder vertex_order = VertexOrder::kKeep;  // kCodec for variant 3
+  VertexOrder vertex_order = VertexOrder::kKeep;        // kCodec for variant 3
+  TriangleOrder triangle_order = TriangleOrder::kKeep;  // kCodec for 3, and 4 without it
   uint64_t draco_bytes = 0;           // connectivity + frame-0 positions (one Draco stream)
-  uint64_t order_bytes = 0;           // order side information (variants 1 and 2)
-  uint64_t order_vertex_bytes = 0;    // variant 2: vertex order, of order_bytes
-  uint64_t order_triangle_bytes = 0;  // variant 2: triangle order and corners, of order_bytes
+  uint64_t order_bytes = 0;           // order side information (variants 1, 2 and 4)
+  uint64_t order_vertex_bytes = 0;    // variants 2 and 4: vertex order, of order_bytes
+  uint64_t order_triangle_bytes = 0;  // variants 2 and 4: triangle order and corners
 };
 
 // What the header says, plus the chunk table's byte counts.

@@ -49,8 +49,9 @@ struct EncodeResult {
   std::vector<uint8_t> bytes;  // the .famc stream
   EncodeStats stats;
   // The encoder's own reconstruction (closed loop): bit-identical to Decode(bytes).animation,
-  // always in the input's vertex order and with its triangles (in codec order, Decode returns
-  // the same vertices renumbered: decoded vertex d is input vertex input_of_coded[d]).
+  // always in the input's vertex order and with its triangle list (in codec order, Decode
+  // returns the same vertices renumbered: decoded vertex d is input vertex input_of_coded[d];
+  // with triangle_order = kCodec it returns the same triangles in Draco's order).
   Animation reconstruction;
   // What Decode(bytes) gives too (in the input's vertex order as above): the cluster id per
   // vertex and the decoded skinning weights.

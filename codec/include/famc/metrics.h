@@ -82,7 +82,9 @@ struct ErrorAnalysis {
   VertexErrorMaps maps;            // empty unless requested
 };
 
-// OK when the two animations are valid and share vertex count, frame count and triangles.
+// OK when the two animations are valid and share vertex count, frame count and triangles (the
+// same list, or the same triangles and orientations in another order: famc/vertex_order.h's
+// SameTriangleSet). The measures use the original's list.
 Status CheckComparable(const Animation& original, const Animation& decoded);
 
 // KG alone, in percent (much cheaper than MeasureError: no STED). Same errors as MeasureError.

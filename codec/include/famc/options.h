@@ -104,15 +104,29 @@ inline constexpr OptionChoice kLdWeightsChoices[] = {
 
 // The key frame's vertex and triangle order (issue 18).
 enum class VertexOrder : uint8_t {
-  kKeep = 0,  // the decoder returns the input's vertex order, triangle order and corners
+  kKeep = 0,  // the decoder returns the input's vertex order (triangles: TriangleOrder)
   // the codec's (Draco edgebreaker's) order, no side information; see famc/vertex_order.h
   kCodec = 1,
 };
 inline constexpr OptionChoice kVertexOrderChoices[] = {
-    {"keep", "Keep the input's order", "the decoder returns the input's vertex and triangle order"},
+    {"keep", "Keep the input's order",
+     "the decoder returns the input's vertex order (the triangle list: triangle_order)"},
     {"codec", "Codec's order (smaller)",
      "the decoded animation comes in Draco edgebreaker's vertex and triangle order (no side "
      "information); famc eval maps it back"},
+};
+
+// The triangle order when the vertex order is kept. Per-vertex attributes (UVs, skins, normals)
+// only need the vertex order; the triangle list's order and each triangle's first corner matter
+// to per-face or per-corner data.
+enum class TriangleOrder : uint8_t {
+  kKeep = 0,   // the decoder returns the input's triangle list exactly (order and first corners)
+  kCodec = 1,  // the same triangles and orientations in Draco's order (smaller key frame)
+};
+inline constexpr OptionChoice kTriangleOrderChoices[] = {
+    {"keep", "Keep the input's list", "the decoder returns the input's triangle list exactly"},
+    {"codec", "Codec's order (smaller)",
+     "the same triangles and orientations in Draco edgebreaker's order and rotation"},
 };
 
 // The name of kResidualModeChoices ("dct", "temporal", ..., "auto"; "unknown" outside the array)
@@ -134,6 +148,9 @@ struct EncoderOptions {
   int key_position_bits = 14;
   // kCodec applies where edgebreaker applies and splits no vertex (else the order is kept).
   VertexOrder vertex_order = VertexOrder::kKeep;
+  // With the vertex order kept: whether the triangle list is kept too (vertex_order kCodec
+  // reorders both).
+  TriangleOrder triangle_order = TriangleOrder::kCodec;
 
   // Segmentation: stop when the cheapest collapse's relative RMS cost exceeds `threshold`, or,
   // when target_clusters > 0, when that many clusters remain.

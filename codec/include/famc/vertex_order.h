@@ -1,4 +1,5 @@
-// famc/vertex_order.h: the codec's vertex order (EncoderOptions::vertex_order = kCodec).
+// famc/vertex_order.h: the codec's vertex order (EncoderOptions::vertex_order = kCodec) and
+// triangle order (EncoderOptions::triangle_order = kCodec, with the vertex order kept).
 //
 // In codec order the key frame is Draco's edgebreaker stream with no order side information: the
 // decoder returns vertices in the order Draco's decoder produces them and Draco's triangle list.
@@ -42,9 +43,14 @@ struct CodecOrder {
 };
 StatusOr<CodecOrder> ComputeCodecOrder(const Animation& original);
 
-// `decoded` in `original`'s vertex order: `decoded` itself when their connectivity is equal,
-// mapped back when it is `original`'s codec order. kInvalidArgument when the vertex counts
-// differ or the connectivity is neither.
+// True when `a` and `b` hold the same triangles with the same orientations, in any list order
+// and rotation (what `--triangle-order codec` changes).
+bool SameTriangleSet(std::span<const Triangle> a, std::span<const Triangle> b);
+
+// `decoded` in `original`'s vertex order and with its triangle list: `decoded` itself when
+// their connectivity is equal, with `original`'s list when it holds the same triangles in
+// another order (`--triangle-order codec`), mapped back when it is `original`'s codec order.
+// kInvalidArgument when the vertex counts differ or the connectivity is none of these.
 StatusOr<Animation> AlignToOriginal(const Animation& original, const Animation& decoded);
 
 }  // namespace famc

@@ -201,6 +201,10 @@ StreamInfo MakeStreamInfo(const StreamHeader& h, const ContainerView& container,
         k.variant = static_cast<int>(parts->variant);
         k.vertex_order = parts->variant == KeyFrameVariant::kCodecOrder ? VertexOrder::kCodec
                                                                         : VertexOrder::kKeep;
+        k.triangle_order =
+            parts->variant == KeyFrameVariant::kCodecOrder || parts->codec_triangle_order
+                ? TriangleOrder::kCodec
+                : TriangleOrder::kKeep;
         k.draco_bytes = static_cast<uint64_t>(parts->draco_bytes);
         k.order_bytes = static_cast<uint64_t>(parts->order_bytes);
         k.order_vertex_bytes = static_cast<uint64_t>(parts->order_vertex_bytes);

@@ -11,6 +11,11 @@
 //   - kEdgebreakerContext: the same Draco stream, with the order predicted from the decoded
 //     mesh (neighbours' input indices, triangles adjacent to the previous ones) and coded with
 //     the project's CABAC (order_context_coding.h). Needs edgebreaker to split no vertex.
+//   - kEdgebreakerVertexOrder: the same Draco stream with the vertex order coded by version 2 of
+//     that coder (order_context_coding.h), and the triangle order only with
+//     KeyFrameOptions::keep_triangle_order; without it the decoder returns Draco's triangle
+//     list over input vertices (the same triangles, orientation kept, in another order and
+//     rotation), which the encoder reports (coded_triangles).
 // With KeyFrameOptions::codec_order the order is not kept (as Draco does):
 //   - kCodecOrder: the edgebreaker stream alone; the decoder returns Draco's vertex order and
 //     triangle list, and the encoder reports the map to the input (input_of_coded). Needs
@@ -25,7 +30,8 @@
 //   [kEdgebreaker only: varint extra_size, u32 crc32(extra bytes), extra bytes: varint
 //    point_count (Draco's points, >= V), then the vertex-map, first-corner and triangle-order
 //    symbol streams; kEdgebreakerContext: varint order_size, u32 crc32, the order block of
-//    order_context_coding.h; kCodecOrder: nothing]. A chunk of an empty mesh (V = 0) has no
+//    order_context_coding.h; kEdgebreakerVertexOrder: the same with the block of
+//    EncodeVertexOrder; kCodecOrder: nothing]. A chunk of an empty mesh (V = 0) has no
 //    Draco block.
 //
 // Files: keyframe_encoder.cpp (input checks, the variant choice) and keyframe_decoder.cpp,
@@ -66,6 +72,10 @@ struct KeyFrameOptions {
   // Which edgebreaker side informations are tried (for measurements and tests).
   bool try_symbol_order = true;
   bool try_context_order = true;
+  bool try_vertex_order = true;
+  // Keep the input's triangle order and corner rotation (else only the triangle set and each
+  // triangle's orientation: kEdgebreakerVertexOrder or kSequential).
+  bool keep_triangle_order = true;
   // Let the codec choose the vertex and triangle order (kCodecOrder) where it can.
   bool codec_order = false;
 };
@@ -76,7 +86,9 @@ enum class KeyFrameVariant : uint8_t {
   kEdgebreaker = 1,
   kEdgebreakerContext = 2,
   kCodecOrder = 3,
+  kEdgebreakerVertexOrder = 4,
 };
+inline constexpr KeyFrameVariant kLastKeyFrameVariant = KeyFrameVariant::kEdgebreakerVertexOrder;
 
 // Byte counts of one encoding, for read-outs and measurements.
 struct KeyFrameSizes {
@@ -97,7 +109,8 @@ struct KeyFrameEncoding {
   KeyFrameVariant variant = KeyFrameVariant::kSequential;
   KeyFrameSizes sizes;
   // kCodecOrder only (else empty): the input vertex of each decoded vertex (a permutation of
-  // 0..V-1) and the decoded triangle list, over decoded vertices.
+  // 0..V-1) and the decoded triangle list, over decoded vertices. When only the triangle order
+  // is the codec's (input_of_coded empty): the decoded triangle list, over input vertices.
   std::vector<int32_t> input_of_coded;
   std::vector<Triangle> coded_triangles;
 };
@@ -112,7 +125,8 @@ StatusOr<KeyFrameEncoding> EncodeKeyFrame(int32_t vertex_count, std::span<const 
 struct DecodedKeyFrame {
   int32_t vertex_count = 0;
   // Exactly the encoder's input triangles, and positions (vertex_count * 3) in the input's
-  // vertex order; for kCodecOrder, both in the codec's order instead (codec_order true).
+  // vertex order; for kCodecOrder, both in the codec's order instead (codec_order true); for
+  // kEdgebreakerVertexOrder without the triangle order, the input's triangles in Draco's order.
   std::vector<Triangle> triangles;
   std::vector<float> positions;
   bool codec_order = false;
@@ -130,11 +144,12 @@ StatusOr<KeyFrameCounts> PeekKeyFrameCounts(std::span<const uint8_t> bytes);
 // kCorruptData when the framing is broken, kUnsupported for an unknown variant.
 struct KeyFrameParts {
   KeyFrameVariant variant = KeyFrameVariant::kSequential;
-  int64_t draco_bytes = 0;           // connectivity + positions (Draco)
-  int64_t order_bytes = 0;           // order side information, framing included
-  int64_t order_vertex_bytes = 0;    // kEdgebreakerContext: its vertex-order stream
-  int64_t order_triangle_bytes = 0;  // kEdgebreakerContext: its triangle-order stream
-  int64_t framing_bytes = 0;         // variant, counts, sizes and CRCs
+  int64_t draco_bytes = 0;            // connectivity + positions (Draco)
+  int64_t order_bytes = 0;            // order side information, framing included
+  int64_t order_vertex_bytes = 0;     // kEdgebreakerContext, -VertexOrder: the vertex stream
+  int64_t order_triangle_bytes = 0;   // the same: the triangle-order stream (0 when not kept)
+  int64_t framing_bytes = 0;          // variant, counts, sizes and CRCs
+  bool codec_triangle_order = false;  // kCodecOrder, or kEdgebreakerVertexOrder without it
 };
 StatusOr<KeyFrameParts> PeekKeyFrameParts(std::span<const uint8_t> bytes);
 

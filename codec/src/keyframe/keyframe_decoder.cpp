@@ -19,7 +19,7 @@ namespace {
 StatusOr<DecodedKeyFrame> DecodeKeyFrameImpl(std::span<const uint8_t> bytes, const Limits& limits) {
   ByteReader reader(bytes, "key frame");
   FAMC_ASSIGN_OR_RETURN(const uint8_t variant_byte, reader.GetU8());
-  if (variant_byte > static_cast<uint8_t>(KeyFrameVariant::kCodecOrder))
+  if (variant_byte > static_cast<uint8_t>(kLastKeyFrameVariant))
     return UnsupportedError("key frame: unknown variant " + std::to_string(variant_byte));
   const auto variant = static_cast<KeyFrameVariant>(variant_byte);
   FAMC_ASSIGN_OR_RETURN(const uint64_t vertex_count, reader.GetVarint());
@@ -42,7 +42,8 @@ StatusOr<DecodedKeyFrame> DecodeKeyFrameImpl(std::span<const uint8_t> bytes, con
   }
   FAMC_ASSIGN_OR_RETURN(const std::span<const uint8_t> draco, GetCheckedBlock(reader, "draco"));
   OrderSideInfo order{static_cast<int64_t>(vertex_count), {}};
-  if (variant == KeyFrameVariant::kEdgebreaker || variant == KeyFrameVariant::kEdgebreakerContext) {
+  if (variant == KeyFrameVariant::kEdgebreaker || variant == KeyFrameVariant::kEdgebreakerContext ||
+      variant == KeyFrameVariant::kEdgebreakerVertexOrder) {
     FAMC_ASSIGN_OR_RETURN(const std::span<const uint8_t> extra,
                           GetCheckedBlock(reader, "permutations"));
     FAMC_ASSIGN_OR_RETURN(
@@ -68,6 +69,8 @@ StatusOr<DecodedKeyFrame> DecodeKeyFrameImpl(std::span<const uint8_t> bytes, con
   }
   if (variant == KeyFrameVariant::kEdgebreakerContext) {
     FAMC_RETURN_IF_ERROR(DecodeContextOrder(order.symbols, decoded, out));
+  } else if (variant == KeyFrameVariant::kEdgebreakerVertexOrder) {
+    FAMC_RETURN_IF_ERROR(DecodeVertexOrder(order.symbols, decoded, out));
   } else {
     FAMC_RETURN_IF_ERROR(ApplyOrderSideInfo(order, decoded, out));
   }
@@ -89,7 +92,7 @@ StatusOr<KeyFrameParts> PeekKeyFrameParts(std::span<const uint8_t> bytes) {
   ByteReader reader(bytes, "key frame");
   KeyFrameParts parts;
   FAMC_ASSIGN_OR_RETURN(const uint8_t variant, reader.GetU8());
-  if (variant > static_cast<uint8_t>(KeyFrameVariant::kCodecOrder))
+  if (variant > static_cast<uint8_t>(kLastKeyFrameVariant))
     return UnsupportedError("key frame: unknown variant " + std::to_string(variant));
   parts.variant = static_cast<KeyFrameVariant>(variant);
   FAMC_ASSIGN_OR_RETURN(const uint64_t vertex_count, reader.GetVarint());
@@ -101,10 +104,15 @@ StatusOr<KeyFrameParts> PeekKeyFrameParts(std::span<const uint8_t> bytes) {
   if (!reader.at_end()) {
     FAMC_ASSIGN_OR_RETURN(const std::span<const uint8_t> order, GetCheckedBlock(reader, "order"));
     parts.order_bytes = static_cast<int64_t>(order.size());
-    if (parts.variant == KeyFrameVariant::kEdgebreakerContext) {
-      FAMC_ASSIGN_OR_RETURN(const ContextOrderSizes sizes, PeekContextOrderSizes(order));
+    if (parts.variant == KeyFrameVariant::kEdgebreakerContext ||
+        parts.variant == KeyFrameVariant::kEdgebreakerVertexOrder) {
+      FAMC_ASSIGN_OR_RETURN(const ContextOrderSizes sizes,
+                            parts.variant == KeyFrameVariant::kEdgebreakerContext
+                                ? PeekContextOrderSizes(order)
+                                : PeekVertexOrderSizes(order));
       parts.order_vertex_bytes = sizes.vertex_bytes;
       parts.order_triangle_bytes = sizes.triangle_bytes;
+      parts.codec_triangle_order = !sizes.triangle_order;
     }
   }
   parts.framing_bytes = static_cast<int64_t>(bytes.size()) - parts.draco_bytes - parts.order_bytes;

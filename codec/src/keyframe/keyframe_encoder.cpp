@@ -72,19 +72,20 @@ StatusOr<DracoArrays> TaggedEdgebreakerDecode(int32_t vertex_count,
 }
 
 // One edgebreaker chunk with the side information `extra`, kept only when the decoder
-// reproduces the input triangles exactly.
+// reproduces `expected` (the input triangles, or in the codec's triangle order the relabelled
+// Draco triangles) exactly.
 StatusOr<std::vector<uint8_t>> EdgebreakerChunk(KeyFrameVariant variant, int32_t vertex_count,
-                                                std::span<const Triangle> triangles,
+                                                std::span<const Triangle> expected,
                                                 std::span<const uint8_t> draco,
                                                 std::span<const uint8_t> extra) {
   ByteWriter writer;
-  PutKeyFrameChunkHeader(writer, variant, vertex_count, triangles.size());
+  PutKeyFrameChunkHeader(writer, variant, vertex_count, expected.size());
   PutCheckedBlock(writer, draco);
   PutCheckedBlock(writer, extra);
   std::vector<uint8_t> chunk = writer.Take();
   FAMC_ASSIGN_OR_RETURN(DecodedKeyFrame check, DecodeKeyFrame(chunk));
-  if (!std::equal(check.triangles.begin(), check.triangles.end(), triangles.begin(),
-                  triangles.end())) {
+  if (!std::equal(check.triangles.begin(), check.triangles.end(), expected.begin(),
+                  expected.end())) {
     return InternalError("key frame: edgebreaker round trip is not exact");
   }
   return chunk;
@@ -102,31 +103,49 @@ StatusOr<std::vector<uint8_t>> EncodeEdgebreakerChunk(int32_t vertex_count,
       const DracoArrays plain,
       TaggedEdgebreakerDecode(vertex_count, triangles, positions, options, &draco));
   std::vector<uint8_t> best;
-  if (options.try_symbol_order) {
+  auto keep_if_smaller = [&](StatusOr<std::vector<uint8_t>> chunk, int64_t extra_bytes,
+                             int64_t vertex_bytes, int64_t triangle_bytes) {
+    if (!chunk.ok() || (!best.empty() && chunk->size() >= best.size())) return;
+    best = std::move(chunk).value();
+    sizes->permutation_bytes = extra_bytes;
+    sizes->order_vertex_bytes = vertex_bytes;
+    sizes->order_triangle_bytes = triangle_bytes;
+  };
+  if (options.keep_triangle_order && options.try_symbol_order) {
     int64_t vertex_bytes = 0;
     auto extra = EncodeOrderSideInfo(plain, vertex_count, triangles, &vertex_bytes);
-    auto chunk = extra.ok() ? EdgebreakerChunk(KeyFrameVariant::kEdgebreaker, vertex_count,
-                                               triangles, draco, *extra)
-                            : StatusOr<std::vector<uint8_t>>(extra.status());
-    if (chunk.ok()) {
-      best = std::move(chunk).value();
-      sizes->permutation_bytes = static_cast<int64_t>(extra->size());
-      sizes->order_vertex_bytes = vertex_bytes;
-      sizes->order_triangle_bytes = static_cast<int64_t>(extra->size()) - vertex_bytes;
+    if (extra.ok()) {
+      const auto extra_bytes = static_cast<int64_t>(extra->size());
+      keep_if_smaller(
+          EdgebreakerChunk(KeyFrameVariant::kEdgebreaker, vertex_count, triangles, draco, *extra),
+          extra_bytes, vertex_bytes, extra_bytes - vertex_bytes);
     }
   }
-  if (options.try_context_order) {
+  if (options.keep_triangle_order && options.try_context_order) {
     ContextOrderSizes parts;
     auto extra = EncodeContextOrder(plain, vertex_count, triangles, &parts);
     auto chunk = extra.ok() ? EdgebreakerChunk(KeyFrameVariant::kEdgebreakerContext, vertex_count,
                                                triangles, draco, *extra)
                             : StatusOr<std::vector<uint8_t>>(extra.status());
     if (chunk.ok()) sizes->context_total_bytes = static_cast<int64_t>(chunk->size());
-    if (chunk.ok() && (best.empty() || chunk->size() < best.size())) {
-      best = std::move(chunk).value();
-      sizes->permutation_bytes = static_cast<int64_t>(extra->size());
-      sizes->order_vertex_bytes = parts.vertex_bytes;
-      sizes->order_triangle_bytes = parts.triangle_bytes;
+    if (extra.ok()) {
+      keep_if_smaller(std::move(chunk), static_cast<int64_t>(extra->size()), parts.vertex_bytes,
+                      parts.triangle_bytes);
+    }
+  }
+  if (options.try_vertex_order) {
+    // Variant 4: the version-2 vertex coder, with the triangle stream only when it is kept.
+    ContextOrderSizes parts;
+    auto extra =
+        EncodeVertexOrder(plain, vertex_count, triangles, options.keep_triangle_order, &parts);
+    const std::vector<Triangle> expected =
+        options.keep_triangle_order ? std::vector<Triangle>(triangles.begin(), triangles.end())
+                                    : Relabelled(plain.triangles, plain.tags);
+    if (extra.ok()) {
+      keep_if_smaller(EdgebreakerChunk(KeyFrameVariant::kEdgebreakerVertexOrder, vertex_count,
+                                       expected, draco, *extra),
+                      static_cast<int64_t>(extra->size()), parts.vertex_bytes,
+                      parts.triangle_bytes);
     }
   }
   if (best.empty()) return InternalError("key frame: no exact edgebreaker variant");
@@ -250,11 +269,14 @@ StatusOr<KeyFrameEncoding> ChooseVariant(int32_t vertex_count, std::span<const T
 
   // Closed loop: report exactly what the decoder will produce, and check exactness.
   FAMC_ASSIGN_OR_RETURN(DecodedKeyFrame decoded, DecodeKeyFrame(result.bytes));
+  const bool same_list = std::equal(decoded.triangles.begin(), decoded.triangles.end(),
+                                    triangles.begin(), triangles.end());
   if (decoded.vertex_count != vertex_count ||
-      !std::equal(decoded.triangles.begin(), decoded.triangles.end(), triangles.begin(),
-                  triangles.end())) {
+      (!same_list &&
+       (options.keep_triangle_order || !MatchInputTriangles(decoded.triangles, triangles).ok()))) {
     return InternalError("key frame: the round trip does not reproduce the triangles");
   }
+  if (!same_list) result.coded_triangles = std::move(decoded.triangles);
   result.decoded_positions = std::move(decoded.positions);
   return result;
 }

@@ -44,6 +44,7 @@ inline constexpr int64_t kMaxContextIncidentTriangles = 64;
 struct ContextOrderSizes {
   int64_t vertex_bytes = 0;    // the vertex-map stream (and the point count and size varints)
   int64_t triangle_bytes = 0;  // the triangle-order stream
+  bool triangle_order = true;  // the block carries the triangle order
 };
 
 // Encoder. `decoded`: the edgebreaker decode with `tags` = the input vertex of each point.
@@ -62,5 +63,23 @@ Status DecodeContextOrder(std::span<const uint8_t> block, const DracoArrays& dec
 
 // Byte sizes of the two streams of a block, read without decoding (for read-outs).
 StatusOr<ContextOrderSizes> PeekContextOrderSizes(std::span<const uint8_t> block);
+
+// The kEdgebreakerVertexOrder variant's block: varint point_count, u8 flags (bit 0: the triangle
+// stream follows; bit 1: label parallelograms first; bits 2-3: the escape base; bits 4-7 zero),
+// for escape base 3 three little-endian float32 (the label gradient), varint vertex stream size,
+// the vertex stream, then the triangle stream as above when bit 0 is set. Without it the decoder
+// returns Draco's triangle list, relabelled to input vertices (orientation kept).
+// Version 2 of the vertex coder: a hit flag, then the candidates above, optionally preceded by
+// the label parallelograms orig(a) + orig(b) - orig(c) of the triangles (d, a, b) whose
+// neighbour across (a, b) has a visited c; escapes rank against the latest neighbour + 1 (base
+// 0), the first parallelogram (1), the lower median of the visited neighbours' labels (2) or of
+// orig(n) + g . (p(d) - p(n)) (3). The encoder tries every choice and keeps the smallest.
+StatusOr<std::vector<uint8_t>> EncodeVertexOrder(const DracoArrays& decoded, int32_t vertex_count,
+                                                 std::span<const Triangle> input,
+                                                 bool keep_triangle_order,
+                                                 ContextOrderSizes* sizes);
+Status DecodeVertexOrder(std::span<const uint8_t> block, const DracoArrays& decoded,
+                         DecodedKeyFrame& out);
+StatusOr<ContextOrderSizes> PeekVertexOrderSizes(std::span<const uint8_t> block);
 
 }  // namespace famc

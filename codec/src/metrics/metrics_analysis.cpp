@@ -5,6 +5,7 @@
 
 #include "core/thread_pool.h"
 #include "famc/metrics.h"
+#include "famc/vertex_order.h"
 #include "metrics/metrics_internal.h"
 
 namespace famc {
@@ -54,9 +55,13 @@ Status CheckComparable(const Animation& original, const Animation& decoded) {
     return InvalidArgumentError(
         "connectivity differs: original has " + std::to_string(original.triangles.size()) +
         " triangles, decoded has " + std::to_string(decoded.triangles.size()));
-  for (size_t t = 0; t < original.triangles.size(); ++t) {
-    if (original.triangles[t] != decoded.triangles[t])
-      return InvalidArgumentError("connectivity differs at triangle " + std::to_string(t));
+  // A decode with `--triangle-order codec` lists the same triangles in another order.
+  if (original.triangles != decoded.triangles &&
+      !SameTriangleSet(original.triangles, decoded.triangles)) {
+    for (size_t t = 0; t < original.triangles.size(); ++t) {
+      if (original.triangles[t] != decoded.triangles[t])
+        return InvalidArgumentError("connectivity differs at triangle " + std::to_string(t));
+    }
   }
   return Status::Ok();
 }

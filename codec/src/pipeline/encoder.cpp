@@ -188,7 +188,7 @@ StatusOr<EncodeResult> Encoder::Encode(const EncoderOptions& o, const ProgressCo
   recon.vertex_count = anim.vertex_count;
   recon.frame_count = anim.frame_count;
   recon.frame_rate = anim.frame_rate;
-  recon.triangles = anim.triangles;
+  recon.triangles = anim.triangles;  // in every order setting: the input's list
   recon.name = anim.name;
 
   result.partition = stages.segmentation.segmentation.cluster_of_vertex;

@@ -47,7 +47,8 @@ Status Cancelled() { return CancelledError("encoding cancelled"); }
 }  // namespace
 
 KeyFrameKey MakeKeyFrameKey(const EncoderOptions& o) {
-  return {o.key_position_bits, o.vertex_order == VertexOrder::kCodec};
+  return {o.key_position_bits, o.vertex_order == VertexOrder::kCodec,
+          o.triangle_order == TriangleOrder::kKeep};
 }
 
 StatusOr<KeyFrameStage> RunKeyFrameStage(const Animation& anim, const KeyFrameKey& key,
@@ -56,6 +57,7 @@ StatusOr<KeyFrameStage> RunKeyFrameStage(const Animation& anim, const KeyFrameKe
   KeyFrameOptions options;
   options.position_bits = key.position_bits;
   options.codec_order = key.codec_order;
+  options.keep_triangle_order = key.keep_triangle_order;
   KeyFrameStage out;
   FAMC_ASSIGN_OR_RETURN(out.encoding,
                         EncodeKeyFrame(anim.vertex_count, anim.triangles, anim.frame(0), options));
@@ -95,8 +97,8 @@ StatusOr<SegmentationStage> RunSegmentationStage(const Animation& anim,
       SegmentAnimation(anim, key_frame.encoding.decoded_positions, so, context.progress));
   Segmentation& s = out.segmentation;
   RenumberByFirstAppearance(s.cluster_of_vertex);
-  out.adjacency =
-      ClusterAdjacency(s.cluster_of_vertex, s.cluster_count, anim.triangles, s.virtual_edges);
+  out.adjacency = ClusterAdjacency(s.cluster_of_vertex, s.cluster_count, key_frame.Triangles(anim),
+                                   s.virtual_edges);
   out.partition_payload = EncodePartition(s.cluster_of_vertex, s.cluster_count);
   out.virtual_edges_payload = EncodeVirtualEdges(s.virtual_edges);
   return out;
@@ -267,8 +269,8 @@ ResidualToolsKey MakeResidualToolsKey(const ResidualsKey& key) {
 
 ResidualTools RunResidualToolsStage(const Animation& anim, const KeyFrameStage& key_frame,
                                     const ResidualToolsKey& key) {
-  return BuildResidualTools(anim.vertex_count, anim.triangles, key_frame.encoding.decoded_positions,
-                            key.ld_layers, key.ld_weights);
+  return BuildResidualTools(anim.vertex_count, key_frame.Triangles(anim),
+                            key_frame.encoding.decoded_positions, key.ld_layers, key.ld_weights);
 }
 
 namespace {

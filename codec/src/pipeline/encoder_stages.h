@@ -40,6 +40,7 @@ struct StageContext {
 struct KeyFrameKey {
   int position_bits = 0;
   bool codec_order = false;
+  bool keep_triangle_order = true;
   bool operator==(const KeyFrameKey&) const = default;
 };
 struct KeyFrameStage {
@@ -48,6 +49,12 @@ struct KeyFrameStage {
   // In codec order (encoding.input_of_coded not empty): the input in the stream's vertex order,
   // which every later stage codes; null when the order is kept.
   std::shared_ptr<const Animation> coded;
+  // The stream's triangle list (what the decoder returns and derives its tools from), over the
+  // coded animation's vertices.
+  std::span<const Triangle> Triangles(const Animation& coded_animation) const {
+    return encoding.coded_triangles.empty() ? std::span<const Triangle>(coded_animation.triangles)
+                                            : std::span<const Triangle>(encoding.coded_triangles);
+  }
 };
 KeyFrameKey MakeKeyFrameKey(const EncoderOptions& options);
 StatusOr<KeyFrameStage> RunKeyFrameStage(const Animation& animation, const KeyFrameKey& key,

@@ -72,12 +72,33 @@ StatusOr<CodecOrder> ComputeCodecOrder(const Animation& original) {
   return CodecOrder{std::move(key.input_of_coded), std::move(key.coded_triangles)};
 }
 
+namespace {
+
+// Each triangle rotated to start at its smallest index (orientation kept), the list sorted.
+std::vector<Triangle> CanonicalTriangleSet(std::span<const Triangle> triangles) {
+  std::vector<Triangle> out(triangles.begin(), triangles.end());
+  for (Triangle& t : out) std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+}  // namespace
+
+bool SameTriangleSet(std::span<const Triangle> a, std::span<const Triangle> b) {
+  return a.size() == b.size() && CanonicalTriangleSet(a) == CanonicalTriangleSet(b);
+}
+
 StatusOr<Animation> AlignToOriginal(const Animation& original, const Animation& decoded) {
   if (decoded.vertex_count != original.vertex_count)
     return InvalidArgumentError("the decoded animation has " +
                                 std::to_string(decoded.vertex_count) + " vertices, the original " +
                                 std::to_string(original.vertex_count));
   if (decoded.triangles == original.triangles) return decoded;
+  if (SameTriangleSet(decoded.triangles, original.triangles)) {  // `--triangle-order codec`
+    Animation aligned = decoded;
+    aligned.triangles = original.triangles;
+    return aligned;
+  }
   auto order = ComputeCodecOrder(original);
   if (!order.ok() || order->triangles != decoded.triangles) {
     return InvalidArgumentError(

@@ -44,6 +44,24 @@ int ChunkBarWidget::heightForWidth(int width) const {
 QString ChunkBarWidget::chunkName(int index) { return QString::fromLatin1(kNames.at(index)); }
 QColor ChunkBarWidget::chunkColour(int index) { return QColor(kColours.at(index)); }
 
+namespace {
+
+// The key frame's order side information: the vertex and triangle parts where the chunk
+// records them, and which order is the codec's.
+QString KeyFrameOrderTip(const KeyFrameInfo& k) {
+  if (k.vertex_order == VertexOrder::kCodec)
+    return ChunkBarWidget::tr("    order: the codec's (none stored)\n");
+  QString tip = ChunkBarWidget::tr("    order: %1 bytes\n").arg(k.order_bytes);
+  if (k.order_vertex_bytes + k.order_triangle_bytes > 0)
+    tip += ChunkBarWidget::tr("      vertex order: %1 bytes\n").arg(k.order_vertex_bytes);
+  tip += k.triangle_order == TriangleOrder::kCodec
+             ? ChunkBarWidget::tr("      triangle order: the codec's (none stored)\n")
+             : ChunkBarWidget::tr("      triangle order: %1 bytes\n").arg(k.order_triangle_bytes);
+  return tip;
+}
+
+}  // namespace
+
 void ChunkBarWidget::setChunkBytes(const ChunkBytes& bytes, const KeyFrameInfo& key_frame) {
   values_ = {bytes.header,     bytes.key_frame, bytes.partition, bytes.virtual_edges,
              bytes.transforms, bytes.weights,   bytes.residuals};
@@ -54,9 +72,7 @@ void ChunkBarWidget::setChunkBytes(const ChunkBytes& bytes, const KeyFrameInfo& 
     tip += tr("%1: %2 bytes (%3 %)\n").arg(chunkName(i)).arg(values_[i]).arg(share, 0, 'f', 1);
     if (i == 1 && key_frame.draco_bytes > 0) {
       tip += tr("    Draco (connectivity + positions): %1 bytes\n").arg(key_frame.draco_bytes);
-      tip += key_frame.vertex_order == VertexOrder::kCodec
-                 ? tr("    order: the codec's (none stored)\n")
-                 : tr("    order: %1 bytes\n").arg(key_frame.order_bytes);
+      tip += KeyFrameOrderTip(key_frame);
     }
   }
   setToolTip(tip.trimmed());
