@@ -13,7 +13,8 @@ target_sources(famc_codec PRIVATE  # entropy/
   src/entropy/binarization.cpp src/entropy/cabac.cpp)
 target_sources(famc_codec PRIVATE  # keyframe/
   src/keyframe/draco_bridge.cpp src/keyframe/keyframe_chunk.cpp src/keyframe/keyframe_decoder.cpp
-  src/keyframe/keyframe_encoder.cpp src/keyframe/order_context_coding.cpp
+  src/keyframe/keyframe_encoder.cpp src/keyframe/mesh_leftovers.cpp
+  src/keyframe/order_context_coding.cpp
   src/keyframe/order_side_info.cpp)
 target_sources(famc_codec PRIVATE  # partition/
   src/partition/cluster_graph.cpp src/partition/cluster_stats.cpp

@@ -42,7 +42,7 @@ set(FAMC_CODEC_TEST_SOURCES
   codec/io_ply_test.cpp codec/io_pointcache_test.cpp codec/io_shared_data_test.cpp
   codec/io_write_test.cpp codec/io_wrl_test.cpp codec/keyframe_codec_test.cpp
   codec/keyframe_malformed_test.cpp codec/keyframe_order_test.cpp
-  codec/keyframe_vertex_order_test.cpp
+  codec/keyframe_vertex_order_test.cpp codec/keyframe_leftovers_test.cpp
   codec/ld_layers_test.cpp codec/ld_predictors_test.cpp codec/lifting_test.cpp
   codec/limits_test.cpp codec/metrics_dance_test.cpp codec/metrics_diameter_test.cpp
   codec/metrics_kg_test.cpp codec/metrics_mesh_edges_test.cpp codec/metrics_sted_test.cpp

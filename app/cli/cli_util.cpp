@@ -150,6 +150,8 @@ const char* KeyFrameVariantName(int variant) {
       return "edgebreaker, codec order";
     case 4:
       return "edgebreaker+vertex-order";
+    case 5:
+      return "edgebreaker+vertex-order, leftovers";
     default:
       return "unknown";
   }

@@ -1,7 +1,8 @@
 // The key-frame benchmark: for each input (a sequence folder or mesh file), frame 0's key-frame
 // chunk in bits per vertex, split into Draco (connectivity + positions) and order side
 // information (vertex order, triangle order), for the old symbol-coded order at compression
-// level 7 (the codec before issue 18), the chosen chunk with both orders kept
+// level 7 (the codec before issue 18), the version-1 context coder (variant 2), the chosen chunk
+// with both orders kept
 // (`--triangle-order keep`) and with the vertex order only (the default), and Draco's own
 // edgebreaker at level 10 without side information (what `draco_encoder -qp BITS -cl 10` writes
 // for a positions-only mesh), and the ratios to it.
@@ -59,16 +60,21 @@ int main(int argc, char** argv) {
     after.position_bits = bits;
     famc::KeyFrameOptions vertices = after;  // the vertex order kept (the default)
     vertices.keep_triangle_order = false;
+    famc::KeyFrameOptions context = after;  // variant 2: version 1 of the context coder
+    context.try_symbol_order = false;
+    context.try_vertex_order = false;
     auto old_enc = famc::EncodeKeyFrame(anim->vertex_count, anim->triangles, frame, before);
     auto new_enc = famc::EncodeKeyFrame(anim->vertex_count, anim->triangles, frame, after);
     auto vertex_enc = famc::EncodeKeyFrame(anim->vertex_count, anim->triangles, frame, vertices);
+    auto context_enc = famc::EncodeKeyFrame(anim->vertex_count, anim->triangles, frame, context);
     auto draco = famc::EncodeDracoMesh(anim->vertex_count, anim->triangles, frame, false,
                                        famc::DracoMethod::kEdgebreaker, after);
-    if (!old_enc.ok() || !new_enc.ok() || !vertex_enc.ok() || !draco.ok()) {
+    if (!old_enc.ok() || !new_enc.ok() || !vertex_enc.ok() || !context_enc.ok() || !draco.ok()) {
       std::fprintf(stderr, "%s: encoding failed\n", argv[i]);
       return 1;
     }
     PrintRow("before (cl 7, symbols)", *old_enc, v);
+    PrintRow("context coder v1", *context_enc, v);
     PrintRow("keep both orders", *new_enc, v);
     PrintRow("keep the vertex order", *vertex_enc, v);
     std::printf("  %-22s total %7.2f\n", "sequential (variant 0)",

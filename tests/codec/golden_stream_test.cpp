@@ -7,7 +7,8 @@
 // they are. sheet_improved, sheet_original and sample6_improved have the edgebreaker key frame with
 // the symbol-coded order (variant 1); sheet_context_order the context-coded order (variant 2);
 // sheet_codec_order the codec's order (variant 3); sheet_vertex_order the version-2 vertex order
-// with the codec's triangle order (variant 4).
+// with the codec's triangle order (variant 4); sheet_leftovers the same with a stray vertex and
+// a collapsed triangle (variant 5).
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -36,9 +37,23 @@ struct GoldenCase {
   bool improved;
   bool from_sample;
   std::function<void(EncoderOptions&)> tools = [](EncoderOptions&) {};
+  bool with_leftovers = false;  // a stray vertex and a collapsed triangle (variant 5)
 };
 
 Animation GoldenInput(const GoldenCase& g) {
+  if (g.with_leftovers) {
+    Animation a = testing::WavySheet(8, 12, true);
+    std::vector<float> positions;
+    for (int32_t f = 0; f < a.frame_count; ++f) {
+      const std::span<const float> frame = a.frame(f);
+      positions.insert(positions.end(), frame.begin(), frame.end());
+      positions.insert(positions.end(), {0.25f, -1.5f, 0.75f + 0.01f * f});
+    }
+    a.positions = std::move(positions);
+    a.triangles.push_back({2, 2, 7});
+    ++a.vertex_count;
+    return a;
+  }
   if (!g.from_sample) return testing::WavySheet(8, 12, true);
   auto sample = ReadAnimation(testing::SampleInput());
   EXPECT_TRUE(sample.ok()) << sample.status().ToString();
@@ -138,15 +153,16 @@ void QuarterBits(EncoderOptions& o) {
   o.qr_quarters = 2;
 }
 
-INSTANTIATE_TEST_SUITE_P(V1, GoldenStream,
-                         ::testing::Values(GoldenCase{"sheet_improved", 1, true, false},
-                                           GoldenCase{"sheet_original", 1, false, false},
-                                           GoldenCase{"sample6_improved", 1, true, true},
-                                           GoldenCase{"sheet_context_order", 1, true, false},
-                                           GoldenCase{"sheet_codec_order", 1, true, false,
-                                                      CodecOrder},
-                                           GoldenCase{"sheet_vertex_order", 1, true, false}),
-                         [](const auto& info) { return std::string(info.param.name); });
+INSTANTIATE_TEST_SUITE_P(
+    V1, GoldenStream,
+    ::testing::Values(GoldenCase{"sheet_improved", 1, true, false},
+                      GoldenCase{"sheet_original", 1, false, false},
+                      GoldenCase{"sample6_improved", 1, true, true},
+                      GoldenCase{"sheet_context_order", 1, true, false},
+                      GoldenCase{"sheet_codec_order", 1, true, false, CodecOrder},
+                      GoldenCase{"sheet_vertex_order", 1, true, false},
+                      GoldenCase{"sheet_leftovers", 1, true, false, [](EncoderOptions&) {}, true}),
+    [](const auto& info) { return std::string(info.param.name); });
 
 INSTANTIATE_TEST_SUITE_P(
     V2, GoldenStream,

@@ -164,8 +164,12 @@ TEST(KeyFrameCodec, UnreferencedVerticesSurvive) {
   m.vertex_count += 3;
   m.positions.insert(m.positions.end(), {9.f, 9.f, 9.f, -1.f, 0.f, 2.f, 0.f, 0.f, 0.f});
   const KeyFrameEncoding encoded = EncodeOrDie(m);
-  EXPECT_EQ(encoded.variant, KeyFrameVariant::kSequential);
+  EXPECT_EQ(encoded.variant, KeyFrameVariant::kEdgebreakerCleaned);  // the leftovers variant
   ExpectExactRoundTrip(m);
+  KeyFrameOptions sequential;
+  sequential.try_edgebreaker = false;
+  EXPECT_EQ(EncodeOrDie(m, sequential).variant, KeyFrameVariant::kSequential);
+  ExpectExactRoundTrip(m, sequential);
 }
 
 TEST(KeyFrameCodec, DegenerateTrianglesWithRepeatedIndicesSurvive) {

@@ -61,12 +61,14 @@ struct ChunkBytes {
 struct KeyFrameInfo {
   // 0 Draco sequential (order kept by Draco), 1 edgebreaker + symbol-coded order, 2 edgebreaker
   // + context-coded order (CABAC), 3 edgebreaker in the codec's order (no order information),
-  // 4 edgebreaker + context-coded vertex order (version 2), with the triangle order or not.
+  // 4 edgebreaker + context-coded vertex order (version 2), with the triangle order or not,
+  // 5 the same for the mesh without its unused vertices and degenerate triangles, which follow.
   int variant = 0;
   VertexOrder vertex_order = VertexOrder::kKeep;        // kCodec for variant 3
   TriangleOrder triangle_order = TriangleOrder::kKeep;  // kCodec for 3, and 4 without it
   uint64_t draco_bytes = 0;           // connectivity + frame-0 positions (one Draco stream)
-  uint64_t order_bytes = 0;           // order side information (variants 1, 2 and 4)
+  uint64_t order_bytes = 0;           // order side information (variants 1, 2, 4, 5; 5: with
+                                      // the unused vertices and degenerate triangles)
   uint64_t order_vertex_bytes = 0;    // variants 2 and 4: vertex order, of order_bytes
   uint64_t order_triangle_bytes = 0;  // variants 2 and 4: triangle order and corners
 };

@@ -206,7 +206,7 @@ StreamInfo MakeStreamInfo(const StreamHeader& h, const ContainerView& container,
                 ? TriangleOrder::kCodec
                 : TriangleOrder::kKeep;
         k.draco_bytes = static_cast<uint64_t>(parts->draco_bytes);
-        k.order_bytes = static_cast<uint64_t>(parts->order_bytes);
+        k.order_bytes = static_cast<uint64_t>(parts->order_bytes + parts->leftover_bytes);
         k.order_vertex_bytes = static_cast<uint64_t>(parts->order_vertex_bytes);
         k.order_triangle_bytes = static_cast<uint64_t>(parts->order_triangle_bytes);
       }

@@ -16,12 +16,16 @@
 //     KeyFrameOptions::keep_triangle_order; without it the decoder returns Draco's triangle
 //     list over input vertices (the same triangles, orientation kept, in another order and
 //     rotation), which the encoder reports (coded_triangles).
+//   - kEdgebreakerCleaned: a mesh with vertices no triangle uses or triangles that repeat an
+//     index (where edgebreaker does not apply): its clean part as kEdgebreakerVertexOrder over
+//     the used vertices, and the rest (mesh_leftovers.h) restored around it.
 // With KeyFrameOptions::codec_order the order is not kept (as Draco does):
 //   - kCodecOrder: the edgebreaker stream alone; the decoder returns Draco's vertex order and
 //     triangle list, and the encoder reports the map to the input (input_of_coded). Needs
 //     edgebreaker to apply and to split no vertex; otherwise the encoder keeps the order as above.
-// Edgebreaker is only tried when there are triangles, none repeats an index and every vertex is
-// used, and it is only kept when a full decode reproduces the input exactly. A mesh without
+// Edgebreaker is tried directly when there are triangles, none repeats an index and every vertex
+// is used (else through kEdgebreakerCleaned), and it is only kept when a full decode reproduces
+// the input exactly. A mesh without
 // triangles uses kSequential with a Draco point cloud (sequential order); an empty mesh has no
 // Draco block.
 //
@@ -31,8 +35,9 @@
 //    point_count (Draco's points, >= V), then the vertex-map, first-corner and triangle-order
 //    symbol streams; kEdgebreakerContext: varint order_size, u32 crc32, the order block of
 //    order_context_coding.h; kEdgebreakerVertexOrder: the same with the block of
-//    EncodeVertexOrder; kCodecOrder: nothing]. A chunk of an empty mesh (V = 0) has no
-//    Draco block.
+//    EncodeVertexOrder; kEdgebreakerCleaned: the leftovers block (mesh_leftovers.h) and then
+//    EncodeVertexOrder's block over the clean mesh, both checked blocks; kCodecOrder: nothing]. A
+//    chunk of an empty mesh (V = 0) has no Draco block.
 //
 // Files: keyframe_encoder.cpp (input checks, the variant choice) and keyframe_decoder.cpp,
 // keyframe_chunk.h (the chunk's framing, byte_io varints), draco_bridge.h (arrays to and from
@@ -87,8 +92,9 @@ enum class KeyFrameVariant : uint8_t {
   kEdgebreakerContext = 2,
   kCodecOrder = 3,
   kEdgebreakerVertexOrder = 4,
+  kEdgebreakerCleaned = 5,
 };
-inline constexpr KeyFrameVariant kLastKeyFrameVariant = KeyFrameVariant::kEdgebreakerVertexOrder;
+inline constexpr KeyFrameVariant kLastKeyFrameVariant = KeyFrameVariant::kEdgebreakerCleaned;
 
 // Byte counts of one encoding, for read-outs and measurements.
 struct KeyFrameSizes {
@@ -148,6 +154,7 @@ struct KeyFrameParts {
   int64_t order_bytes = 0;            // order side information, framing included
   int64_t order_vertex_bytes = 0;     // kEdgebreakerContext, -VertexOrder: the vertex stream
   int64_t order_triangle_bytes = 0;   // the same: the triangle-order stream (0 when not kept)
+  int64_t leftover_bytes = 0;         // kEdgebreakerCleaned: unused vertices, degenerate triangles
   int64_t framing_bytes = 0;          // variant, counts, sizes and CRCs
   bool codec_triangle_order = false;  // kCodecOrder, or kEdgebreakerVertexOrder without it
 };

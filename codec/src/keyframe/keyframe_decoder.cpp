@@ -10,6 +10,7 @@
 #include "keyframe/draco_bridge.h"
 #include "keyframe/keyframe_chunk.h"
 #include "keyframe/keyframe_codec.h"
+#include "keyframe/mesh_leftovers.h"
 #include "keyframe/order_context_coding.h"
 #include "keyframe/order_side_info.h"
 
@@ -41,21 +42,30 @@ StatusOr<DecodedKeyFrame> DecodeKeyFrameImpl(std::span<const uint8_t> bytes, con
     return out;
   }
   FAMC_ASSIGN_OR_RETURN(const std::span<const uint8_t> draco, GetCheckedBlock(reader, "draco"));
-  OrderSideInfo order{static_cast<int64_t>(vertex_count), {}};
-  if (variant == KeyFrameVariant::kEdgebreaker || variant == KeyFrameVariant::kEdgebreakerContext ||
-      variant == KeyFrameVariant::kEdgebreakerVertexOrder) {
+  // kEdgebreakerCleaned: Draco and the order cover the clean mesh only.
+  MeshLeftovers leftovers;
+  int64_t coded_vertices = static_cast<int64_t>(vertex_count);
+  int64_t coded_triangles = static_cast<int64_t>(triangle_count);
+  if (variant == KeyFrameVariant::kEdgebreakerCleaned) {
+    FAMC_ASSIGN_OR_RETURN(const std::span<const uint8_t> block,
+                          GetCheckedBlock(reader, "leftovers"));
+    FAMC_ASSIGN_OR_RETURN(leftovers, DecodeLeftovers(block, coded_vertices, coded_triangles));
+    coded_vertices -= static_cast<int64_t>(leftovers.unused.size());
+    coded_triangles -= static_cast<int64_t>(leftovers.degenerate.size());
+  }
+  OrderSideInfo order{coded_vertices, {}};
+  if (variant != KeyFrameVariant::kSequential && variant != KeyFrameVariant::kCodecOrder) {
     FAMC_ASSIGN_OR_RETURN(const std::span<const uint8_t> extra,
                           GetCheckedBlock(reader, "permutations"));
     FAMC_ASSIGN_OR_RETURN(
-        order, ParseOrderSideInfo(extra, static_cast<int64_t>(vertex_count),
-                                  static_cast<int64_t>(triangle_count), limits.max_vertices));
+        order, ParseOrderSideInfo(extra, coded_vertices, coded_triangles, limits.max_vertices));
   }
   if (!reader.at_end()) {
     return CorruptDataError("key frame: " + std::to_string(reader.remaining()) +
                             " unexpected bytes after the chunk");
   }
-  FAMC_ASSIGN_OR_RETURN(DracoArrays decoded, DecodeDracoMesh(draco, order.point_count,
-                                                             static_cast<int64_t>(triangle_count)));
+  FAMC_ASSIGN_OR_RETURN(DracoArrays decoded,
+                        DecodeDracoMesh(draco, order.point_count, coded_triangles));
   for (float x : decoded.positions) {
     if (!std::isfinite(x)) return CorruptDataError("key frame: a decoded position is not finite");
   }
@@ -71,6 +81,10 @@ StatusOr<DecodedKeyFrame> DecodeKeyFrameImpl(std::span<const uint8_t> bytes, con
     FAMC_RETURN_IF_ERROR(DecodeContextOrder(order.symbols, decoded, out));
   } else if (variant == KeyFrameVariant::kEdgebreakerVertexOrder) {
     FAMC_RETURN_IF_ERROR(DecodeVertexOrder(order.symbols, decoded, out));
+  } else if (variant == KeyFrameVariant::kEdgebreakerCleaned) {
+    out.vertex_count = static_cast<int32_t>(coded_vertices);
+    FAMC_RETURN_IF_ERROR(DecodeVertexOrder(order.symbols, decoded, out));
+    FAMC_RETURN_IF_ERROR(RestoreLeftovers(leftovers, static_cast<int32_t>(vertex_count), out));
   } else {
     FAMC_RETURN_IF_ERROR(ApplyOrderSideInfo(order, decoded, out));
   }
@@ -101,11 +115,18 @@ StatusOr<KeyFrameParts> PeekKeyFrameParts(std::span<const uint8_t> bytes) {
     FAMC_ASSIGN_OR_RETURN(const std::span<const uint8_t> draco, GetCheckedBlock(reader, "draco"));
     parts.draco_bytes = static_cast<int64_t>(draco.size());
   }
+  int64_t leftover_bytes = 0;
+  if (parts.variant == KeyFrameVariant::kEdgebreakerCleaned) {
+    FAMC_ASSIGN_OR_RETURN(const std::span<const uint8_t> block,
+                          GetCheckedBlock(reader, "leftovers"));
+    leftover_bytes = static_cast<int64_t>(block.size());
+  }
   if (!reader.at_end()) {
     FAMC_ASSIGN_OR_RETURN(const std::span<const uint8_t> order, GetCheckedBlock(reader, "order"));
     parts.order_bytes = static_cast<int64_t>(order.size());
     if (parts.variant == KeyFrameVariant::kEdgebreakerContext ||
-        parts.variant == KeyFrameVariant::kEdgebreakerVertexOrder) {
+        parts.variant == KeyFrameVariant::kEdgebreakerVertexOrder ||
+        parts.variant == KeyFrameVariant::kEdgebreakerCleaned) {
       FAMC_ASSIGN_OR_RETURN(const ContextOrderSizes sizes,
                             parts.variant == KeyFrameVariant::kEdgebreakerContext
                                 ? PeekContextOrderSizes(order)
@@ -115,7 +136,9 @@ StatusOr<KeyFrameParts> PeekKeyFrameParts(std::span<const uint8_t> bytes) {
       parts.codec_triangle_order = !sizes.triangle_order;
     }
   }
-  parts.framing_bytes = static_cast<int64_t>(bytes.size()) - parts.draco_bytes - parts.order_bytes;
+  parts.leftover_bytes = leftover_bytes;
+  parts.framing_bytes =
+      static_cast<int64_t>(bytes.size()) - parts.draco_bytes - parts.order_bytes - leftover_bytes;
   return parts;
 }
 

@@ -10,6 +10,7 @@
 #include "keyframe/draco_bridge.h"
 #include "keyframe/keyframe_chunk.h"
 #include "keyframe/keyframe_codec.h"
+#include "keyframe/mesh_leftovers.h"
 #include "keyframe/order_context_coding.h"
 #include "keyframe/order_side_info.h"
 
@@ -153,6 +154,44 @@ StatusOr<std::vector<uint8_t>> EncodeEdgebreakerChunk(int32_t vertex_count,
   return best;
 }
 
+// kEdgebreakerCleaned: a mesh with unused vertices or degenerate triangles, its clean part
+// coded as variant 4 and the rest in the leftovers block (mesh_leftovers.h). An error means
+// "use sequential".
+StatusOr<std::vector<uint8_t>> EncodeCleanedChunk(int32_t vertex_count,
+                                                  std::span<const Triangle> triangles,
+                                                  std::span<const float> positions,
+                                                  const KeyFrameOptions& options,
+                                                  KeyFrameSizes* sizes) {
+  CleanMesh clean;
+  MeshLeftovers leftovers;
+  SplitLeftovers(vertex_count, triangles, positions, &clean, &leftovers);
+  if (!IsEdgebreakerFriendly(clean.vertex_count, clean.triangles))
+    return UnsupportedError("key frame: no clean triangles");
+  if (!options.keep_triangle_order) {  // the degenerate triangles after the clean ones
+    for (size_t k = 0; k < leftovers.degenerate_at.size(); ++k)
+      leftovers.degenerate_at[k] = static_cast<int64_t>(clean.triangles.size() + k);
+  }
+  std::vector<uint8_t> draco;
+  FAMC_ASSIGN_OR_RETURN(const DracoArrays plain,
+                        TaggedEdgebreakerDecode(clean.vertex_count, clean.triangles,
+                                                clean.positions, options, &draco));
+  ContextOrderSizes parts;
+  FAMC_ASSIGN_OR_RETURN(const std::vector<uint8_t> order,
+                        EncodeVertexOrder(plain, clean.vertex_count, clean.triangles,
+                                          options.keep_triangle_order, &parts));
+  ByteWriter writer;
+  PutKeyFrameChunkHeader(writer, KeyFrameVariant::kEdgebreakerCleaned, vertex_count,
+                         triangles.size());
+  PutCheckedBlock(writer, draco);
+  PutCheckedBlock(writer, EncodeLeftovers(leftovers));
+  PutCheckedBlock(writer, order);
+  sizes->draco_bytes = static_cast<int64_t>(draco.size());
+  sizes->permutation_bytes = static_cast<int64_t>(order.size());
+  sizes->order_vertex_bytes = parts.vertex_bytes;
+  sizes->order_triangle_bytes = parts.triangle_bytes;
+  return writer.Take();  // ChooseVariant checks the round trip
+}
+
 // kCodecOrder: the edgebreaker stream alone, when edgebreaker splits no vertex; an error means
 // "keep the order instead".
 StatusOr<KeyFrameEncoding> EncodeCodecOrder(int32_t vertex_count,
@@ -238,6 +277,20 @@ StatusOr<KeyFrameEncoding> ChooseVariant(int32_t vertex_count, std::span<const T
   result.bytes = sequential.Take();
   result.sizes.draco_bytes = sequential_draco;
 
+  if (options.try_edgebreaker && options.try_vertex_order && !triangles.empty() &&
+      !IsEdgebreakerFriendly(vertex_count, triangles)) {
+    KeyFrameSizes sizes;
+    auto cleaned = EncodeCleanedChunk(vertex_count, triangles, positions, options, &sizes);
+    if (cleaned.ok() && cleaned->size() < result.bytes.size()) {
+      result.bytes = std::move(cleaned).value();
+      result.variant = KeyFrameVariant::kEdgebreakerCleaned;
+      result.sizes.edgebreaker_total_bytes = static_cast<int64_t>(result.bytes.size());
+      result.sizes.draco_bytes = sizes.draco_bytes;
+      result.sizes.permutation_bytes = sizes.permutation_bytes;
+      result.sizes.order_vertex_bytes = sizes.order_vertex_bytes;
+      result.sizes.order_triangle_bytes = sizes.order_triangle_bytes;
+    }
+  }
   if (options.try_edgebreaker && IsEdgebreakerFriendly(vertex_count, triangles)) {
     // Draco's position prediction at level 10 (constrained multi-parallelogram) is usually the
     // smaller, but not always (regular meshes): level 7's parallelogram is tried too.
