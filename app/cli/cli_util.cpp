@@ -188,9 +188,13 @@ static std::string KeyFrameText(const StreamInfo& i) {
       KeyFrameVariantName(k.variant), k.vertex_order == VertexOrder::kCodec ? "codec" : "keep",
       k.triangle_order == TriangleOrder::kCodec ? "codec" : "keep", bpv(i.chunk_bytes.key_frame),
       (unsigned long long)k.draco_bytes, bpv(k.draco_bytes));
-  if (k.order_vertex_bytes + k.order_triangle_bytes > 0) {  // variants 2 and 4 record the split
-    std::snprintf(split, sizeof split, " (vertices %.2f, triangles %.2f bpv)",
-                  bpv(k.order_vertex_bytes), bpv(k.order_triangle_bytes));
+  if (k.order_vertex_bytes + k.order_triangle_bytes > 0) {  // variants 2, 4, 5 record the split
+    if (k.triangle_order == TriangleOrder::kCodec)
+      std::snprintf(split, sizeof split, " (vertices %.2f bpv; triangles in the codec's order)",
+                    bpv(k.order_vertex_bytes));
+    else
+      std::snprintf(split, sizeof split, " (vertices %.2f, triangles %.2f bpv)",
+                    bpv(k.order_vertex_bytes), bpv(k.order_triangle_bytes));
   }
   char order[192];
   std::snprintf(order, sizeof order, "  order side information           %8llu  %6.2f bpv%s\n",

@@ -145,6 +145,9 @@ TEST_P(EvalVertexOrderTest, HighBitRoundTripGivesSmallKg) {
   EXPECT_NE(r.out.find("vertex order " + order), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("draco (connectivity + positions)"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("order side information"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("triangles in the codec's order") != std::string::npos,
+            order == "keep" && triangle_order == "codec")
+      << r.out;
   // glb carries the decoded triangle list, which eval checks against the original's.
   r = RunFamc("decode -q " + Quoted(stream) + " --format glb -o " + Quoted(decoded));
   ASSERT_EQ(r.exit_code, 0) << r.err;

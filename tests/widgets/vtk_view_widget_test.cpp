@@ -169,6 +169,20 @@ class VtkViewWidgetTest : public QObject {
     QVERIFY(view->renderCount() <= idle + 2);
   }
 
+  // A shrinking native window gets no expose on X11: the resize itself must render, or the
+  // surface keeps the larger stale picture.
+  void shrinkingTheViewRendersIt() {
+    auto view = MakeSphereView();
+    QVERIFY(famc::testing::ShowAndWait(*view, QSize(400, 300)));
+    QTRY_VERIFY(view->renderCount() > 0);
+    QTest::qWait(200);
+    const int before = view->renderCount();
+    view->resize(250, 180);
+    QTRY_VERIFY(view->renderCount() > before);
+    const qreal ratio = view->devicePixelRatioF();
+    QCOMPARE(view->renderWindow()->GetSize()[0], qRound(250 * ratio));
+  }
+
   void cameraChangeSchedulesRender() {
     auto view = MakeSphereView();
     QVERIFY(famc::testing::ShowAndWait(*view));

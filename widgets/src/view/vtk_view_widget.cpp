@@ -231,6 +231,9 @@ void VtkViewWidget::resizeEvent(QResizeEvent* event) {
   const QSize size = DeviceSize();
   interactor_->UpdateSize(size.width(), size.height());
   render_window_->SetDPI(qRound(72 * devicePixelRatioF()));
+  // X11 sends no expose when a native window shrinks: without a render the surface would keep
+  // the larger, stale image (the model looks zoomed and cut until the next frame).
+  requestRender();
 }
 
 // Leaves VTK's state pushed: the caller pops it once done with VTK's framebuffers.
