@@ -87,13 +87,7 @@ TEST(KeyFrameContextOrder, ChosenWhenSmallerThanTheSymbolCodedOrder) {
 }
 
 TEST(KeyFrameContextOrder, SplitVerticesRoundTripExactly) {
-  // A fin on an edge makes the edge non-manifold and flipped triangles break the orientation:
-  // Draco splits vertices there, so several points carry the same input vertex.
-  TestMesh m = GridMesh(12, 10, 4);
-  std::swap(m.triangles[10][1], m.triangles[10][2]);
-  m.vertex_count += 1;
-  m.positions.insert(m.positions.end(), {0.5f, 0.5f, 1.f});
-  m.triangles.push_back({m.triangles[20][0], m.triangles[20][1], m.vertex_count - 1});
+  const TestMesh m = testing::SplitVertexMesh();
   const KeyFrameEncoding encoded = EncodeOrDie(m, ContextOnly());
   ASSERT_EQ(encoded.variant, KeyFrameVariant::kEdgebreakerContext);
   ExpectOrderKept(m, encoded);

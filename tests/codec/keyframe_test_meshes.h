@@ -57,6 +57,17 @@ inline TestMesh GridMesh(int w, int h, unsigned shuffle_seed = 0) {
   return m;
 }
 
+// A shuffled 12 x 10 grid where Draco splits vertices: a fin makes an edge non-manifold and a
+// flipped triangle breaks the orientation, so several decoded points carry the same input vertex.
+inline TestMesh SplitVertexMesh() {
+  TestMesh m = GridMesh(12, 10, 4);
+  std::swap(m.triangles[10][1], m.triangles[10][2]);
+  m.vertex_count += 1;
+  m.positions.insert(m.positions.end(), {0.5f, 0.5f, 1.f});
+  m.triangles.push_back({m.triangles[20][0], m.triangles[20][1], m.vertex_count - 1});
+  return m;
+}
+
 inline KeyFrameEncoding EncodeOrDie(const TestMesh& m, const KeyFrameOptions& options = {}) {
   auto encoded = EncodeKeyFrame(m.vertex_count, m.triangles, m.positions, options);
   EXPECT_TRUE(encoded.ok()) << encoded.status().ToString();

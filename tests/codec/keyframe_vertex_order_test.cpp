@@ -102,13 +102,7 @@ TEST(KeyFrameVertexOrder, IsTheDefaultChoiceWithoutTheTriangleOrder) {
 }
 
 TEST(KeyFrameVertexOrder, SplitVerticesRoundTrip) {
-  // A fin makes an edge non-manifold and a flipped triangle breaks the orientation: Draco splits
-  // vertices there, so several points carry the same input vertex.
-  TestMesh m = GridMesh(12, 10, 4);
-  std::swap(m.triangles[10][1], m.triangles[10][2]);
-  m.vertex_count += 1;
-  m.positions.insert(m.positions.end(), {0.5f, 0.5f, 1.f});
-  m.triangles.push_back({m.triangles[20][0], m.triangles[20][1], m.vertex_count - 1});
+  const TestMesh m = testing::SplitVertexMesh();
   for (const bool keep : {false, true}) {
     const KeyFrameEncoding encoded = EncodeOrDie(m, VertexOrderOnly(keep));
     ASSERT_EQ(encoded.variant, KeyFrameVariant::kEdgebreakerVertexOrder) << keep;
