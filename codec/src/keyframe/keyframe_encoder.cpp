@@ -25,7 +25,7 @@ bool IsEdgebreakerFriendly(int32_t vertex_count, std::span<const Triangle> trian
   if (triangles.empty()) return false;
   std::vector<uint8_t> used(vertex_count, 0);
   for (const Triangle& t : triangles) {
-    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) return false;
+    if (IsDegenerate(t)) return false;
     for (int32_t i : t) used[i] = 1;
   }
   return std::all_of(used.begin(), used.end(), [](uint8_t u) { return u != 0; });
@@ -139,9 +139,10 @@ StatusOr<std::vector<uint8_t>> EncodeEdgebreakerChunk(int32_t vertex_count,
     ContextOrderSizes parts;
     auto extra =
         EncodeVertexOrder(plain, vertex_count, triangles, options.keep_triangle_order, &parts);
-    const std::vector<Triangle> expected =
-        options.keep_triangle_order ? std::vector<Triangle>(triangles.begin(), triangles.end())
-                                    : Relabelled(plain.triangles, plain.tags);
+    std::vector<Triangle> relabelled;
+    if (!options.keep_triangle_order) relabelled = Relabelled(plain.triangles, plain.tags);
+    const std::span<const Triangle> expected =
+        options.keep_triangle_order ? triangles : std::span<const Triangle>(relabelled);
     if (extra.ok()) {
       keep_if_smaller(EdgebreakerChunk(KeyFrameVariant::kEdgebreakerVertexOrder, vertex_count,
                                        expected, draco, *extra),
@@ -257,6 +258,16 @@ Status CheckEncoderInput(int32_t vertex_count, std::span<const Triangle> triangl
   return Status::Ok();
 }
 
+// `bytes` (a chunk whose first byte is its variant) becomes the result, with its parts.
+void AdoptChunk(KeyFrameEncoding& result, std::vector<uint8_t> bytes, const KeyFrameSizes& sizes) {
+  result.bytes = std::move(bytes);
+  result.variant = static_cast<KeyFrameVariant>(result.bytes[0]);
+  result.sizes.draco_bytes = sizes.draco_bytes;
+  result.sizes.permutation_bytes = sizes.permutation_bytes;
+  result.sizes.order_vertex_bytes = sizes.order_vertex_bytes;
+  result.sizes.order_triangle_bytes = sizes.order_triangle_bytes;
+}
+
 // The smaller of the exact variants (sequential always, edgebreaker when it applies and
 // reproduces the input), checked by a full decode.
 StatusOr<KeyFrameEncoding> ChooseVariant(int32_t vertex_count, std::span<const Triangle> triangles,
@@ -277,21 +288,16 @@ StatusOr<KeyFrameEncoding> ChooseVariant(int32_t vertex_count, std::span<const T
   result.bytes = sequential.Take();
   result.sizes.draco_bytes = sequential_draco;
 
-  if (options.try_edgebreaker && options.try_vertex_order && !triangles.empty() &&
-      !IsEdgebreakerFriendly(vertex_count, triangles)) {
+  const bool friendly = IsEdgebreakerFriendly(vertex_count, triangles);
+  if (options.try_edgebreaker && options.try_vertex_order && !triangles.empty() && !friendly) {
     KeyFrameSizes sizes;
     auto cleaned = EncodeCleanedChunk(vertex_count, triangles, positions, options, &sizes);
     if (cleaned.ok() && cleaned->size() < result.bytes.size()) {
-      result.bytes = std::move(cleaned).value();
-      result.variant = KeyFrameVariant::kEdgebreakerCleaned;
-      result.sizes.edgebreaker_total_bytes = static_cast<int64_t>(result.bytes.size());
-      result.sizes.draco_bytes = sizes.draco_bytes;
-      result.sizes.permutation_bytes = sizes.permutation_bytes;
-      result.sizes.order_vertex_bytes = sizes.order_vertex_bytes;
-      result.sizes.order_triangle_bytes = sizes.order_triangle_bytes;
+      result.sizes.edgebreaker_total_bytes = static_cast<int64_t>(cleaned->size());
+      AdoptChunk(result, std::move(cleaned).value(), sizes);
     }
   }
-  if (options.try_edgebreaker && IsEdgebreakerFriendly(vertex_count, triangles)) {
+  if (options.try_edgebreaker && friendly) {
     // Draco's position prediction at level 10 (constrained multi-parallelogram) is usually the
     // smaller, but not always (regular meshes): level 7's parallelogram is tried too.
     std::vector<int> levels = {options.compression_level};
@@ -308,14 +314,8 @@ StatusOr<KeyFrameEncoding> ChooseVariant(int32_t vertex_count, std::span<const T
         result.sizes.edgebreaker_total_bytes = static_cast<int64_t>(edgebreaker->size());
         result.sizes.context_total_bytes = sizes.context_total_bytes;
       }
-      if (edgebreaker->size() < result.bytes.size()) {
-        result.bytes = std::move(edgebreaker).value();
-        result.variant = static_cast<KeyFrameVariant>(result.bytes[0]);
-        result.sizes.draco_bytes = sizes.draco_bytes;
-        result.sizes.permutation_bytes = sizes.permutation_bytes;
-        result.sizes.order_vertex_bytes = sizes.order_vertex_bytes;
-        result.sizes.order_triangle_bytes = sizes.order_triangle_bytes;
-      }
+      if (edgebreaker->size() < result.bytes.size())
+        AdoptChunk(result, std::move(edgebreaker).value(), sizes);
     }
   }
   result.sizes.total_bytes = static_cast<int64_t>(result.bytes.size());

@@ -14,7 +14,7 @@ void SplitLeftovers(int32_t vertex_count, std::span<const Triangle> triangles,
   std::vector<int32_t> clean_of_input(vertex_count, -1);
   for (size_t t = 0; t < triangles.size(); ++t) {
     const Triangle& tri = triangles[t];
-    if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2]) {
+    if (IsDegenerate(tri)) {
       leftovers->degenerate_at.push_back(static_cast<int64_t>(t));
       leftovers->degenerate.push_back(tri);
     } else {
@@ -33,7 +33,7 @@ void SplitLeftovers(int32_t vertex_count, std::span<const Triangle> triangles,
     clean->positions.insert(clean->positions.end(), p, p + 3);
   }
   for (const Triangle& tri : triangles) {
-    if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2]) continue;
+    if (IsDegenerate(tri)) continue;
     clean->triangles.push_back(
         {clean_of_input[tri[0]], clean_of_input[tri[1]], clean_of_input[tri[2]]});
   }
@@ -110,7 +110,7 @@ StatusOr<MeshLeftovers> DecodeLeftovers(std::span<const uint8_t> block, int64_t 
         return CorruptDataError("key frame: a degenerate triangle's vertex is out of range");
       v = static_cast<int32_t>(id);
     }
-    if (tri[0] != tri[1] && tri[1] != tri[2] && tri[0] != tri[2])
+    if (!IsDegenerate(tri))
       return CorruptDataError("key frame: a leftover triangle is not degenerate");
   }
   if (!r.at_end()) return CorruptDataError("key frame: bytes after the leftovers");

@@ -21,6 +21,9 @@
 
 namespace famc {
 
+// A triangle that repeats a vertex (Draco's edgebreaker drops it).
+inline bool IsDegenerate(const Triangle& t) { return t[0] == t[1] || t[1] == t[2] || t[0] == t[2]; }
+
 struct CleanMesh {
   int32_t vertex_count = 0;             // vertices used by a non-degenerate triangle
   std::vector<Triangle> triangles;      // the non-degenerate triangles, over clean ids, input order

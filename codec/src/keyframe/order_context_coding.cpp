@@ -11,6 +11,7 @@
 #include "bitstream/byte_io.h"
 #include "entropy/binarization.h"
 #include "entropy/cabac.h"
+#include "keyframe/mesh_leftovers.h"
 #include "keyframe/order_side_info.h"
 
 namespace famc {
@@ -597,6 +598,29 @@ uint8_t Flags(bool triangle_order, const VertexModelChoice& choice) {
                               (static_cast<int>(choice.base) << kBaseShift));
 }
 
+// Variant 4's flags byte and, for the gradient base, the gradient after it, as read (the
+// decoder validates them).
+struct OrderHeader {
+  uint8_t flags = 0;
+  VertexModelChoice choice;
+  std::array<float, 3> gradient{};
+  bool triangle_order() const { return (flags & kTriangleOrderFollows) != 0; }
+};
+
+StatusOr<OrderHeader> ReadOrderHeader(ByteReader& reader) {
+  OrderHeader h;
+  FAMC_ASSIGN_OR_RETURN(h.flags, reader.GetU8());
+  h.choice = {(h.flags & kParallelogramsFirst) != 0,
+              static_cast<EscapeBaseKind>((h.flags >> kBaseShift) & 3)};
+  if (h.choice.base == EscapeBaseKind::kGradientMedian) {
+    for (float& g : h.gradient) {
+      FAMC_ASSIGN_OR_RETURN(const uint32_t bits, reader.GetU32());
+      g = std::bit_cast<float>(bits);
+    }
+  }
+  return h;
+}
+
 // Both versions' encoder: `version2` writes variant 4's block (flags byte, version 2 vertex
 // coder), where `input` empty means the triangle order is not sent.
 StatusOr<std::vector<uint8_t>> EncodeOrderBlock(const DracoArrays& decoded, int32_t vertex_count,
@@ -664,10 +688,8 @@ StatusOr<ContextOrderSizes> PeekOrderBlockSizes(std::span<const uint8_t> block, 
   FAMC_RETURN_IF_ERROR(reader.GetVarint().status());
   ContextOrderSizes sizes;
   if (version2) {
-    FAMC_ASSIGN_OR_RETURN(const uint8_t flags, reader.GetU8());
-    sizes.triangle_order = (flags & kTriangleOrderFollows) != 0;
-    if (((flags >> kBaseShift) & 3) == static_cast<int>(EscapeBaseKind::kGradientMedian))
-      FAMC_RETURN_IF_ERROR(reader.GetBytes(12).status());
+    FAMC_ASSIGN_OR_RETURN(const OrderHeader header, ReadOrderHeader(reader));
+    sizes.triangle_order = header.triangle_order();
   }
   FAMC_ASSIGN_OR_RETURN(const uint64_t vertex_size, reader.GetVarint());
   if (vertex_size > reader.remaining())
@@ -685,24 +707,19 @@ Status DecodeOrderBlock(std::span<const uint8_t> block, const DracoArrays& decod
   bool triangle_order = true;
   std::optional<PointTriangles> point_triangles;
   if (version2) {
-    FAMC_ASSIGN_OR_RETURN(const uint8_t flags, reader.GetU8());
-    const int base = (flags >> kBaseShift) & 3;
-    if ((flags & ~kKnownFlags) != 0)
-      return CorruptDataError("key frame: unknown order flags " + std::to_string(flags));
-    triangle_order = (flags & kTriangleOrderFollows) != 0;
+    FAMC_ASSIGN_OR_RETURN(const OrderHeader header, ReadOrderHeader(reader));
+    if ((header.flags & ~kKnownFlags) != 0)
+      return CorruptDataError("key frame: unknown order flags " + std::to_string(header.flags));
+    for (const float g : header.gradient) {
+      if (!std::isfinite(g) || std::abs(g) > 1e12f)
+        return CorruptDataError("key frame: the label gradient is not a finite value");
+    }
+    triangle_order = header.triangle_order();
     auto pt = SetUpPointTriangles(decoded);
     if (!pt.ok()) return CorruptDataError(pt.status().message());
     point_triangles = std::move(pt).value();
-    point_triangles->choice = {(flags & kParallelogramsFirst) != 0,
-                               static_cast<EscapeBaseKind>(base)};
-    if (point_triangles->choice.base == EscapeBaseKind::kGradientMedian) {
-      for (float& g : point_triangles->gradient) {
-        FAMC_ASSIGN_OR_RETURN(const uint32_t bits, reader.GetU32());
-        g = std::bit_cast<float>(bits);
-        if (!std::isfinite(g) || std::abs(g) > 1e12f)
-          return CorruptDataError("key frame: the label gradient is not a finite value");
-      }
-    }
+    point_triangles->choice = header.choice;
+    point_triangles->gradient = header.gradient;
   }
   FAMC_ASSIGN_OR_RETURN(const uint64_t vertex_size, reader.GetVarint());
   if (vertex_size > reader.remaining())
@@ -726,7 +743,7 @@ Status DecodeOrderBlock(std::span<const uint8_t> block, const DracoArrays& decod
       return CorruptDataError("key frame: bytes after the vertex order of a codec triangle order");
     for (size_t j = 0; j < mapped.size(); ++j) {
       const Triangle& t = mapped[j];
-      if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
+      if (IsDegenerate(t))
         return CorruptDataError("key frame: vertex order makes triangle " + std::to_string(j) +
                                 " degenerate");
     }
