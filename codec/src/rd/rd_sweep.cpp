@@ -5,6 +5,7 @@
 #include <map>
 #include <numbers>
 
+#include "bitstream/stream_format.h"
 #include "famc/metrics.h"
 #include "famc/option_table.h"
 #include "famc/rd_curve.h"
@@ -68,7 +69,6 @@ namespace {
 // A residual level: qr and its quarter bits, in increasing step fineness.
 struct Level {
   int qr = 0, quarters = 0;
-  double bits() const { return qr + quarters / 4.0; }
   auto operator<=>(const Level&) const = default;
 };
 
@@ -171,7 +171,7 @@ Status RunJoint(Sweeper& sweeper, const RdSweepOptions& o, const std::vector<int
     for (const Level& level : levels) {
       if (level.qr == 0) continue;
       const int qr = level.qr;
-      const double step = diagonal / std::exp2(level.bits());
+      const double step = ResidualStep(diagonal, qr, level.quarters);
       Setting best{k, std::clamp(qr + qt_offset, qt_lo, qt_hi), qw, level};
       FAMC_ASSIGN_OR_RETURN(const RdPoint first, sweeper.Evaluate(best));
       double best_cost = RdLagrangianCost(first, energy, step);
